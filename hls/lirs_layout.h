@@ -1,0 +1,154 @@
+// Generated from reference/lirs/fixed/layout.toml by lirs.fixed.gen_layout; do not edit.
+#ifndef LIRS_LAYOUT_H
+#define LIRS_LAYOUT_H
+
+#define LIRS_LAYOUT_VERSION 1
+#define LIRS_RECORD_WORDS 34
+
+#define LIRS_FLAG_EMPTY 0  // no part pixel in the frame; every derived field is 0
+#define LIRS_FLAG_TOO_SMALL 1  // part area below MIN_AREA
+#define LIRS_FLAG_BORDER 2  // bounding box touches the frame edge
+#define LIRS_FLAG_CENTROSYMMETRIC 3  // 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
+#define LIRS_FLAG_ISOTROPIC 4  // inertia isotropic within ISO_THR: the axis is ill-conditioned
+#define LIRS_FLAG_NO_SPLIT 5  // no candidate line gave sides differing by more than EQ_THR: direction is the axis only
+#define LIRS_FLAG_TABLE_FULL 6  // line table overflowed: overlap and split not evaluated, direction is the axis only
+#define LIRS_FLAG_BAD_LINE 7  // a line shorter or longer than the first line of the frame
+#define LIRS_FLAG_NO_SOF 8  // beats outside any frame were dropped since the previous record
+#define LIRS_FLAG_OVERSIZE 9  // frame wider than MAX_W or taller than MAX_H: the excess was dropped
+#define LIRS_FLAG_TRUNCATED 10  // start of frame arrived before FRAME_H lines were complete
+
+#define LIRS_REG_CTRL 0x00  // rw: bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
+#define LIRS_REG_CTRL_RESET 0x0u
+#define LIRS_REG_CTRL_WIDTH 1
+#define LIRS_REG_THRESHOLD 0x04  // rw: binarisation threshold
+#define LIRS_REG_THRESHOLD_RESET 0x80u
+#define LIRS_REG_THRESHOLD_WIDTH 8
+#define LIRS_REG_FRAME_H 0x08  // rw: lines per frame; 0: a frame ends at the next start of frame
+#define LIRS_REG_FRAME_H_RESET 0x0u
+#define LIRS_REG_FRAME_H_WIDTH 16
+#define LIRS_REG_ALPHA 0x0C  // rw: deviation angle between candidate lines, binary angle (2^24 per turn)
+#define LIRS_REG_ALPHA_RESET 0x400000u
+#define LIRS_REG_ALPHA_WIDTH 24
+#define LIRS_REG_ITER_LIMIT 0x10  // rw: candidate lines tried, clamped to 1..N_LINES
+#define LIRS_REG_ITER_LIMIT_RESET 0x2u
+#define LIRS_REG_ITER_LIMIT_WIDTH 8
+#define LIRS_REG_EQ_THR 0x14  // rw: sides unequal when |NP - NQ| * 2^16 > EQ_THR * N
+#define LIRS_REG_EQ_THR_RESET 0x28Fu
+#define LIRS_REG_EQ_THR_WIDTH 17
+#define LIRS_REG_CS_THR 0x18  // rw: centrosymmetric when overlap * 2^16 >= CS_THR * N
+#define LIRS_REG_CS_THR_RESET 0xF333u
+#define LIRS_REG_CS_THR_WIDTH 17
+#define LIRS_REG_ISO_THR 0x1C  // rw: isotropic when anisotropy * 2^16 <= ISO_THR (see SPEC.md, axis_angle)
+#define LIRS_REG_ISO_THR_RESET 0xCCDu
+#define LIRS_REG_ISO_THR_WIDTH 17
+#define LIRS_REG_MIN_AREA 0x20  // rw: too_small when N < MIN_AREA
+#define LIRS_REG_MIN_AREA_RESET 0x7D0u
+#define LIRS_REG_MIN_AREA_WIDTH 32
+#define LIRS_REG_REF_ANGLE 0x24  // rw: direction of the reference pose, binary angle
+#define LIRS_REG_REF_ANGLE_RESET 0x0u
+#define LIRS_REG_REF_ANGLE_WIDTH 24
+#define LIRS_REG_ID 0x40  // ro: reads 'LIRS'
+#define LIRS_REG_ID_RESET 0x4C495253u
+#define LIRS_REG_ID_WIDTH 32
+#define LIRS_REG_CONFIG 0x44  // ro: [3:0] XW, [7:4] YW, [12:8] RW, [19:16] N_LINES, [31:24] layout version
+#define LIRS_REG_CONFIG_RESET 0x0u
+#define LIRS_REG_CONFIG_WIDTH 32
+#define LIRS_REG_FRAMES 0x48  // ro: records emitted since reset
+#define LIRS_REG_FRAMES_RESET 0x0u
+#define LIRS_REG_FRAMES_WIDTH 32
+#define LIRS_REG_DROPPED 0x4C  // ro: beats dropped outside any frame since reset
+#define LIRS_REG_DROPPED_RESET 0x0u
+#define LIRS_REG_DROPPED_WIDTH 32
+#define LIRS_REG_STATUS 0x50  // ro: bit 0 a frame is streaming, bit 1 the post-frame engine is busy
+#define LIRS_REG_STATUS_RESET 0x0u
+#define LIRS_REG_STATUS_WIDTH 2
+
+#define LIRS_FIELD_FLAGS_WORD 0
+#define LIRS_FIELD_FLAGS_LSB 0
+#define LIRS_FIELD_FLAGS_WIDTH 16
+#define LIRS_FIELD_FRAME_ID_WORD 0
+#define LIRS_FIELD_FRAME_ID_LSB 16
+#define LIRS_FIELD_FRAME_ID_WIDTH 16
+#define LIRS_FIELD_WIDTH_WORD 1
+#define LIRS_FIELD_WIDTH_LSB 0
+#define LIRS_FIELD_WIDTH_WIDTH 16
+#define LIRS_FIELD_HEIGHT_WORD 1
+#define LIRS_FIELD_HEIGHT_LSB 16
+#define LIRS_FIELD_HEIGHT_WIDTH 16
+#define LIRS_FIELD_N_USED_WORD 2
+#define LIRS_FIELD_N_USED_LSB 0
+#define LIRS_FIELD_N_USED_WIDTH 8
+#define LIRS_FIELD_N_RUNS_WORD 2
+#define LIRS_FIELD_N_RUNS_LSB 16
+#define LIRS_FIELD_N_RUNS_WIDTH 16
+#define LIRS_FIELD_M00_WORD 3
+#define LIRS_FIELD_M00_LSB 0
+#define LIRS_FIELD_M00_WIDTH 64
+#define LIRS_FIELD_M10_WORD 5
+#define LIRS_FIELD_M10_LSB 0
+#define LIRS_FIELD_M10_WIDTH 64
+#define LIRS_FIELD_M01_WORD 7
+#define LIRS_FIELD_M01_LSB 0
+#define LIRS_FIELD_M01_WIDTH 64
+#define LIRS_FIELD_M20_WORD 9
+#define LIRS_FIELD_M20_LSB 0
+#define LIRS_FIELD_M20_WIDTH 64
+#define LIRS_FIELD_M11_WORD 11
+#define LIRS_FIELD_M11_LSB 0
+#define LIRS_FIELD_M11_WIDTH 64
+#define LIRS_FIELD_M02_WORD 13
+#define LIRS_FIELD_M02_LSB 0
+#define LIRS_FIELD_M02_WIDTH 64
+#define LIRS_FIELD_M30_WORD 15
+#define LIRS_FIELD_M30_LSB 0
+#define LIRS_FIELD_M30_WIDTH 64
+#define LIRS_FIELD_M21_WORD 17
+#define LIRS_FIELD_M21_LSB 0
+#define LIRS_FIELD_M21_WIDTH 64
+#define LIRS_FIELD_M12_WORD 19
+#define LIRS_FIELD_M12_LSB 0
+#define LIRS_FIELD_M12_WIDTH 64
+#define LIRS_FIELD_M03_WORD 21
+#define LIRS_FIELD_M03_LSB 0
+#define LIRS_FIELD_M03_WIDTH 64
+#define LIRS_FIELD_XMIN_WORD 23
+#define LIRS_FIELD_XMIN_LSB 0
+#define LIRS_FIELD_XMIN_WIDTH 16
+#define LIRS_FIELD_XMAX_WORD 23
+#define LIRS_FIELD_XMAX_LSB 16
+#define LIRS_FIELD_XMAX_WIDTH 16
+#define LIRS_FIELD_YMIN_WORD 24
+#define LIRS_FIELD_YMIN_LSB 0
+#define LIRS_FIELD_YMIN_WIDTH 16
+#define LIRS_FIELD_YMAX_WORD 24
+#define LIRS_FIELD_YMAX_LSB 16
+#define LIRS_FIELD_YMAX_WIDTH 16
+#define LIRS_FIELD_XC_WORD 25
+#define LIRS_FIELD_XC_LSB 0
+#define LIRS_FIELD_XC_WIDTH 32
+#define LIRS_FIELD_YC_WORD 26
+#define LIRS_FIELD_YC_LSB 0
+#define LIRS_FIELD_YC_WIDTH 32
+#define LIRS_FIELD_AXIS_WORD 27
+#define LIRS_FIELD_AXIS_LSB 0
+#define LIRS_FIELD_AXIS_WIDTH 24
+#define LIRS_FIELD_DIRECTION_WORD 28
+#define LIRS_FIELD_DIRECTION_LSB 0
+#define LIRS_FIELD_DIRECTION_WIDTH 24
+#define LIRS_FIELD_ROTATION_WORD 29
+#define LIRS_FIELD_ROTATION_LSB 0
+#define LIRS_FIELD_ROTATION_WIDTH 24
+#define LIRS_FIELD_C21_WORD 30
+#define LIRS_FIELD_C21_LSB 0
+#define LIRS_FIELD_C21_WIDTH 24
+#define LIRS_FIELD_OVERLAP_WORD 31
+#define LIRS_FIELD_OVERLAP_LSB 0
+#define LIRS_FIELD_OVERLAP_WIDTH 32
+#define LIRS_FIELD_AREA_SMALL_WORD 32
+#define LIRS_FIELD_AREA_SMALL_LSB 0
+#define LIRS_FIELD_AREA_SMALL_WIDTH 32
+#define LIRS_FIELD_AREA_LARGE_WORD 33
+#define LIRS_FIELD_AREA_LARGE_LSB 0
+#define LIRS_FIELD_AREA_LARGE_WIDTH 32
+
+#endif

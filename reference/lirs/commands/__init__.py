@@ -1,0 +1,1 @@
+"""Subcommands of `lirs`; each module defines register(subparsers)."""

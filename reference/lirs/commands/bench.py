@@ -1,0 +1,45 @@
+"""lirs bench: time per 1628x1236 single-part frame, float LIRS beside an OpenCV-only baseline."""
+
+import json
+import platform
+from pathlib import Path
+
+from ..bench import bench_frame, default_rows, engine_rows, markdown, time_rows
+from ..errors import LirsError
+from ..shapes import SHAPE_NAMES
+from .measure import add_settings_args, settings
+
+
+def run(args):
+    if args.repeats < 1:
+        raise LirsError("--repeats must be at least 1")
+    cfg, pre = settings(args)
+    gray = bench_frame(args.shape, args.size, args.width, args.height, args.angle)
+    rows = default_rows(cfg, pre)
+    if args.engines:
+        rows += engine_rows([e for e in args.engines.split(",") if e], cfg, pre)
+    results = time_rows(rows, gray, args.repeats)
+    desc = f"{args.width}x{args.height}, one {args.shape} of {args.size:g} px at {args.angle:g} deg"
+    print(markdown(results, desc))
+    if args.json:
+        doc = dict(frame=desc, machine=platform.processor() or platform.machine(), python=platform.python_version(),
+                   config=cfg.to_dict(), results=results)
+        try:
+            Path(args.json).write_text(json.dumps(doc, indent=1) + "\n")
+        except OSError as exc:
+            raise LirsError(f"cannot write {args.json}: {exc.strerror}") from None
+    return 0
+
+
+def register(sub):
+    p = sub.add_parser("bench", help="time the measurement per frame", description=__doc__)
+    p.add_argument("--repeats", type=int, default=30)
+    p.add_argument("--shape", default="plate", choices=SHAPE_NAMES)
+    p.add_argument("--size", type=float, default=420.0, metavar="PX")
+    p.add_argument("--angle", type=float, default=37.0, metavar="DEG")
+    p.add_argument("--width", type=int, default=1628)
+    p.add_argument("--height", type=int, default=1236)
+    p.add_argument("--engines", metavar="LIST", help="also time these lirs.engines engines, e.g. fixed,rtl")
+    p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    add_settings_args(p)
+    p.set_defaults(func=run)

@@ -1,0 +1,59 @@
+"""lirs demo: the sorting cell of section 5 on the bundled scene, measured by every engine."""
+
+import json
+import time
+from pathlib import Path
+
+from ..angles import angle_diff
+from ..config import LirsConfig
+from ..scene import Scene, load_truth, render, save
+from ..sort import sort_scene
+
+SCENE = Path(__file__).resolve().parents[1] / "data" / "demo_scene.json"
+
+
+def register(sub):
+    p = sub.add_parser("demo", help="sort the bundled scene with every engine and compare with the truth")
+    p.add_argument("--out", default="build/demo", help="folder for the image, its truth and the results")
+    p.add_argument("--scene", default=str(SCENE), help="scene JSON (default: the bundled one)")
+    p.add_argument("--engines", default="float,subpixel,fixed",
+                   help="comma-separated: float (binary), subpixel (float, gray-level moments), fixed, rtl, hls")
+    p.add_argument("--target", type=float, default=0.0, help="target pose angle of every part, degrees")
+    p.set_defaults(func=run)
+
+
+def measurer(engine, cfg):
+    if engine in ("float", "subpixel"):
+        from ..measure import measure_image
+        mode = "binary" if engine == "float" else "subpixel"
+        return lambda gray: measure_image(gray, cfg, mode=mode)
+    from .. import engines
+    return lambda gray: engines.measure_image(gray, cfg, engine)
+
+
+def run(args):
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    scene = Scene.from_dict(load_truth(args.scene))
+    gray, truth = render(scene)
+    save(out / "demo.png", gray, truth)
+    cfg = LirsConfig()
+    report = {"scene": str(args.scene), "target_deg": args.target, "engines": {}}
+    print(f"scene {args.scene}: {len(scene.parts)} parts, {scene.width}x{scene.height}; target pose {args.target} deg")
+    print("| engine | part | true pose | measured pose | error (deg) | rotate by | residual (deg) | status |")
+    print("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |")
+    for engine in args.engines.split(","):
+        t0 = time.perf_counter()
+        rows, _ = sort_scene(scene, args.target, measurer(engine, cfg))
+        seconds = time.perf_counter() - t0
+        for row in rows:
+            part = next((p for p in scene.parts if p.shape == row["shape"]), None)
+            if part is not None and row["pose"] is not None:
+                row["error"] = angle_diff(row["pose"], part.angle_deg % row["period"], row["period"])
+            fmt = lambda v: "-" if v is None else f"{v:.3f}"
+            print(f"| {engine} | {row['shape']} | {fmt(part.angle_deg if part else None)} | {fmt(row['pose'])} | "
+                  f"{fmt(row.get('error'))} | {fmt(row['rotation'])} | {fmt(row['residual'])} | "
+                  f"{' '.join(row['status']) or 'ok'} |")
+        report["engines"][engine] = {"seconds": seconds, "parts": rows}
+    (out / "demo_results.json").write_text(json.dumps(report, indent=1, default=float))
+    print(f"image, truth and results in {out}/")

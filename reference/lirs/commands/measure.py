@@ -1,0 +1,147 @@
+"""lirs measure: rotation angle of every part in one or more images."""
+
+import json
+from dataclasses import replace
+
+from ..config import LirsConfig
+from ..errors import LirsError
+from ..measure import MODES, measure_image, reference_angle
+from ..preprocess import PreprocessConfig, read_gray
+from ..remc import load_matrix
+
+ENGINES = ("float", "fixed", "rtl", "hls")
+# command-line option -> LirsConfig field
+_CFG_OPTIONS = {"polarity": "polarity", "alpha": "alpha_deg", "iter_limit": "iter_limit", "eq_thr": "eq_thr",
+                "cs_thr": "cs_thr", "iso_thr": "iso_thr", "min_area": "min_area"}
+
+
+def add_settings_args(p):
+    """Measurement settings shared by measure, sweep, sort and bench."""
+    g = p.add_argument_group("measurement settings")
+    g.add_argument("--config", metavar="JSON", help="LirsConfig settings file (options below override it)")
+    g.add_argument("--threshold", metavar="N|otsu", help="gray threshold 0..255, or otsu per frame")
+    g.add_argument("--polarity", choices=["bright", "dark"], help="parts brighter or darker than background")
+    g.add_argument("--alpha", type=float, metavar="DEG", help="deviation angle between separation lines")
+    g.add_argument("--iter-limit", type=int, metavar="N", help="separation lines tried")
+    g.add_argument("--eq-thr", type=float, metavar="F", help="sides equal when |A1-A2| <= F*A")
+    g.add_argument("--cs-thr", type=float, metavar="F", help="centrosymmetric when self-overlap >= F")
+    g.add_argument("--iso-thr", type=float, metavar="F", help="isotropic when anisotropy <= F")
+    g.add_argument("--min-area", type=int, metavar="PX", help="smaller parts are flagged too_small")
+    g.add_argument("--denoise", choices=["none", "median", "gaussian"], default="none")
+    g.add_argument("--open", type=int, default=0, metavar="PX", help="opening radius before labelling")
+    g.add_argument("--close", type=int, default=0, metavar="PX", help="closing radius before labelling")
+    g.add_argument("--min-blob", type=int, default=16, metavar="PX", help="ignore smaller components")
+
+
+def add_engine_args(p):
+    """Options that choose how a frame is measured (measure, sweep, sort)."""
+    g = p.add_argument_group("engine")
+    g.add_argument("--mode", choices=MODES, default="binary")
+    g.add_argument("--engine", choices=ENGINES, default="float")
+    g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON), float engine")
+    g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
+
+
+def load_json(path, what):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except OSError as exc:
+        raise LirsError(f"cannot read {what} {path}: {exc.strerror or exc}") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise LirsError(f"{what} {path} is not valid JSON: {exc}") from None
+
+
+def settings(args):
+    """(LirsConfig, PreprocessConfig) from the shared options."""
+    d = load_json(args.config, "configuration") if args.config else {}
+    if not isinstance(d, dict):
+        raise LirsError("a configuration file must hold a JSON object")
+    for opt, name in _CFG_OPTIONS.items():
+        if getattr(args, opt) is not None:
+            d[name] = getattr(args, opt)
+    threshold = None
+    if args.threshold is not None:
+        if args.threshold == "otsu":
+            threshold = "otsu"
+        else:
+            try:
+                d["threshold"] = int(args.threshold)
+            except ValueError:
+                raise LirsError(f"--threshold takes a number 0..255 or otsu, not {args.threshold!r}") from None
+    try:
+        cfg = LirsConfig.from_dict(d)
+    except TypeError as exc:
+        raise LirsError(f"bad configuration: {exc}") from None
+    pre = PreprocessConfig(denoise=args.denoise, threshold=threshold, open_px=args.open,
+                           close_px=args.close, min_blob=args.min_blob)
+    return cfg, pre
+
+
+def parse_levels(text):
+    try:
+        lo, hi = (float(v) for v in text.split(","))
+    except ValueError:
+        raise LirsError(f"--levels takes LO,HI (two gray levels), not {text!r}") from None
+    return lo, hi
+
+
+def measurer(args, pre):
+    """callable(gray, cfg) -> objects for the chosen engine."""
+    if args.engine == "float":
+        remc = load_matrix(args.remc) if args.remc else None
+        levels = parse_levels(args.levels) if args.levels else None
+        return lambda gray, cfg: measure_image(gray, cfg, args.mode, remc, pre, levels=levels)
+    if args.mode != "binary" or args.remc or args.levels:
+        raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")
+    from .. import engines               # the fixed-point model and the core simulations load on demand
+    return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre)
+
+
+def _fmt(v, width):
+    return f"{'-':>{width}}" if v is None else f"{v:{width}.3f}"
+
+
+def table(doc):
+    lines = [f"{doc['image']} ({doc['width']}x{doc['height']}), engine {doc['engine']}, mode {doc['mode']}: "
+             + (f"{len(doc['objects'])} part(s)" if doc["objects"] else "no part found (empty)")]
+    if doc["objects"]:
+        lines.append(f"{'#':>3} {'bbox':<22} {'area':>10} {'centroid x':>11} {'y':>9} {'axis':>8} "
+                     f"{'direction':>9} {'rotation':>9}  status")
+    for i, o in enumerate(doc["objects"]):
+        c = o["centroid"] or (None, None)
+        lines.append(f"{i:>3} {','.join(map(str, o['bbox'])):<22} {o['area']:>10.1f} {_fmt(c[0], 11)} "
+                     f"{_fmt(c[1], 9)} {_fmt(o['axis_deg'], 8)} {_fmt(o['direction_deg'], 9)} "
+                     f"{_fmt(o['rotation_deg'], 9)}  {' '.join(o['status']) or 'ok'}")
+    return "\n".join(lines)
+
+
+def run(args):
+    cfg, pre = settings(args)
+    measure = measurer(args, pre)
+    if args.reference:
+        cfg = replace(cfg, ref_angle_deg=reference_angle(measure(read_gray(args.reference), cfg)))
+    elif args.ref_angle is not None:
+        cfg = replace(cfg, ref_angle_deg=args.ref_angle)
+    found_all = True
+    for path in args.images:
+        gray = read_gray(path)
+        objs = measure(gray, cfg)
+        found_all &= bool(objs)
+        doc = {"image": path, "width": int(gray.shape[1]), "height": int(gray.shape[0]), "engine": args.engine,
+               "mode": args.mode, "status": [] if objs else ["empty"], "objects": objs}
+        print(json.dumps(doc) if args.json else table(doc))
+    return 0 if found_all else 1
+
+
+def register(sub):
+    p = sub.add_parser("measure", help="measure the rotation angle of the parts in images",
+                       description=__doc__)
+    p.add_argument("images", nargs="+", metavar="IMAGE")
+    ref = p.add_mutually_exclusive_group()
+    ref.add_argument("--reference", metavar="IMG", help="image whose largest part defines rotation 0")
+    ref.add_argument("--ref-angle", type=float, metavar="DEG", help="direction of the reference pose")
+    p.add_argument("--json", action="store_true", help="one JSON document per image")
+    add_settings_args(p)
+    add_engine_args(p)
+    p.set_defaults(func=run)

@@ -1,0 +1,25 @@
+"""lirs vectors: write the golden vector suite for the C++ benches (format: lirs/fixed/vectors.py)."""
+
+from ..fixed.cases import suite
+from ..fixed.params import Params
+from ..fixed.vectors import write_case
+
+
+def register(sub):
+    p = sub.add_parser("vectors", help="write golden vector files (input beats, registers, expected records)")
+    p.add_argument("outdir", help="folder for NAME.vec / NAME.beats pairs")
+    p.add_argument("--suite", choices=("quick", "full"), default="quick",
+                   help="quick: a few frames per case (make test); full: the long suite")
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--only", help="write only the cases whose name contains this text")
+    p.set_defaults(func=run)
+
+
+def run(args):
+    params = Params()
+    total = 0
+    for name, events in suite(args.suite, args.seed, params).items():
+        if args.only and args.only not in name:
+            continue
+        total += len(write_case(args.outdir, name, events, params))
+    print(f"{total} records written to {args.outdir}")

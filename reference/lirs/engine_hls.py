@@ -1,0 +1,77 @@
+"""The HLS core in C simulation (hls/: g++ against the Xilinx ap_types headers) as an engine.
+
+`run_events(events, params)` writes the events as a golden-vector case without expected records
+(the format of lirs.fixed.vectors), replays it with hls/'s runner `lirs_hls`, built by `make -C hls` on
+first use for the parameter set, and returns the 34 record words of every frame.
+"""
+
+import subprocess
+import tempfile
+from pathlib import Path
+
+from .errors import LirsError
+from .fixed.params import Params
+from .fixed.vectors import MAGIC, beats_bytes
+
+ROOT = Path(__file__).resolve().parents[2]
+HLS_DIR = ROOT / "hls"
+
+
+def build_dir(params):
+    """The runner's folder: build/hls for the default parameters, a subfolder for any other set."""
+    base = ROOT / "build" / "hls"
+    if params == Params():
+        return base
+    return base / f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+
+
+def _last_line(text, fallback):
+    lines = text.strip().splitlines()
+    return lines[-1] if lines else fallback
+
+
+def runner(params=None):
+    """Path of the lirs_hls runner for params, (re)built by make when its sources changed."""
+    params = params or Params()
+    out = build_dir(params)
+    cmd = ["make", "-s", "-C", str(HLS_DIR), f"BUILD={out}", f"MAX_W={params.MAX_W}", f"MAX_H={params.MAX_H}",
+           f"MAX_RUNS={params.MAX_RUNS}", f"N_LINES={params.N_LINES}"]
+    try:
+        done = subprocess.run(cmd, capture_output=True, text=True)
+    except OSError as exc:
+        raise LirsError(f"cannot run make to build the HLS runner: {exc.strerror}") from None
+    if done.returncode:
+        raise LirsError(f"building the HLS runner failed: {_last_line(done.stderr, 'make failed')}")
+    return out / "lirs_hls"
+
+
+def write_events(folder, name, events, params):
+    """NAME.vec / NAME.beats holding the events (register writes and resets at their beats), no records."""
+    folder = Path(folder)
+    lines, chunks, beat = [], [], 0
+    for ev in events:
+        if ev[0] == "write":
+            lines.append(f"write {beat} {ev[1]} {int(ev[2])}")
+        elif ev[0] == "reset":
+            lines.append(f"reset {beat}")
+        else:
+            chunks.append(beats_bytes(*ev[1:]))
+            beat += len(ev[1])
+    (folder / f"{name}.beats").write_bytes(b"".join(chunks))
+    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES}",
+            f"beats {name}.beats {beat}"]
+    path = folder / f"{name}.vec"
+    path.write_text("\n".join(head + lines) + "\n")
+    return path
+
+
+def run_events(events, params=None):
+    """Record words of every frame the events close, from the HLS core's C simulation."""
+    params = params or Params()
+    exe = runner(params)
+    with tempfile.TemporaryDirectory(prefix="lirs-hls-") as tmp:
+        vec = write_events(tmp, "case", events, params)
+        done = subprocess.run([str(exe), str(vec)], capture_output=True, text=True)
+    if done.returncode:
+        raise LirsError(f"HLS C simulation failed: {_last_line(done.stderr, f'exit status {done.returncode}')}")
+    return [[int(w, 16) for w in line.split()[2:]] for line in done.stdout.splitlines() if line.startswith("record ")]

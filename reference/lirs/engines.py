@@ -1,0 +1,139 @@
+"""The core engines behind `--engine fixed|rtl|hls`: the same frames, the same records.
+
+Software finds the parts (lirs.preprocess) and sends each part's region of interest to the core as one
+frame, as the paper does; the record comes back in ROI coordinates and is turned into the same object
+schema as the float reference, in full-image coordinates.
+"""
+
+import importlib
+
+import numpy as np
+
+from .config import LirsConfig
+from .errors import LirsError
+from .fixed.cases import frame_events
+from .fixed.core import Core
+from .fixed.layout import FLAGS
+from .fixed.params import ANGLE_W, CENT_FRAC, Params
+from .fixed.post import unpack
+from .measure import reference_angle
+from .moments import NAMES, shift
+from .preprocess import PreprocessConfig, find_parts
+
+ENGINES = ("fixed", "rtl", "hls")
+# pad ROIs by one pixel so that the core's border flag means "touches the image border"
+ROI_PAD = 1
+
+
+def registers(cfg, threshold=None):
+    """Core register values for a LirsConfig (thresholds as 2^16 fractions, angles as 2^24 binary angles)."""
+    turn = 1 << ANGLE_W
+    t = cfg.threshold if threshold is None else threshold
+    return {
+        "CTRL": int(cfg.polarity == "dark"),
+        "THRESHOLD": t,
+        "ALPHA": round(cfg.alpha_deg / 360.0 * turn) % turn,
+        "ITER_LIMIT": cfg.iter_limit,
+        "EQ_THR": round(cfg.eq_thr * 65536),
+        "CS_THR": round(cfg.cs_thr * 65536),
+        "ISO_THR": round(cfg.iso_thr * 65536),
+        "MIN_AREA": cfg.min_area,
+        "REF_ANGLE": round(cfg.ref_angle_deg / 360.0 * turn) % turn,
+    }
+
+
+def roi_frame(part, cfg, pre):
+    """The frame the core sees for one part and the threshold register that reproduces the part's mask.
+
+    Pixels of other components become background. After morphology the mask no longer follows from the
+    gray levels, so the mask itself is sent (255 part, 0 background, threshold 128).
+    """
+    if pre.open_px or pre.close_px:
+        return np.where(part.mask, 255, 0).astype(np.uint8), 128, "bright"
+    dark = cfg.polarity == "dark"
+    if dark:
+        # the float reference takes g <= t as part, the core g < THRESHOLD
+        if part.threshold > 254:
+            raise LirsError("a dark-part threshold of 255 cannot be expressed in the core's THRESHOLD register")
+        return np.where(part.mask, part.gray, 255).astype(np.uint8), part.threshold + 1, "dark"
+    return np.where(part.mask, part.gray, 0).astype(np.uint8), part.threshold, "bright"
+
+
+# flags after which the record's direction is no answer (the float reference's null rule); an isotropic
+# part's axis, hence its separation line, is arbitrary
+NO_DIRECTION = {"empty", "too_small", "no_split", "table_full", "isotropic"}
+
+
+def record_object(f, origin):
+    """The float reference's object schema from a record's fields (ROI at origin).
+
+    Undefined quantities are None, as in the float reference: the axis of an isotropic part and the
+    direction of any part flagged NO_DIRECTION.
+    """
+    ox, oy = origin
+    deg = 360.0 / (1 << ANGLE_W)
+    n = f["m00"]
+    status = [name for name, bit in FLAGS.items() if f["flags"] >> bit & 1]
+    flags = set(status)
+    iso = "isotropic" in flags
+    defined = not flags & NO_DIRECTION
+    return {
+        "bbox": [f["xmin"] + ox, f["ymin"] + oy, f["xmax"] + ox, f["ymax"] + oy],
+        "area": n,
+        "moments": shift({k: f[k] for k in NAMES}, ox, oy),
+        "centroid": [f["xc"] / (1 << CENT_FRAC) + ox, f["yc"] / (1 << CENT_FRAC) + oy] if n else None,
+        "axis_deg": None if iso or not n else f["axis"] * deg,
+        "direction_deg": f["direction"] * deg if defined else None,
+        "rotation_deg": f["rotation"] * deg if defined else None,
+        "c21_deg": f["c21"] * deg if n else None,
+        "status": status,
+        "lirs": {"n": f["n_used"], "areas": [f["area_small"], f["area_large"]] if f["n_used"] else None,
+                 "overlap": f["overlap"] / n if n else None},
+        "record": f,
+    }
+
+
+def run_events(engine, events, params):
+    """Record words of every frame in events, from the named engine."""
+    if engine == "fixed":
+        core, out = Core(params), []
+        for ev in events:
+            if ev[0] == "write":
+                core.write(ev[1], ev[2])
+            elif ev[0] == "reset":
+                core.reset()
+            else:
+                out += [r.words for r in core.feed(*ev[1:])]
+        return out
+    if engine in ("rtl", "hls"):
+        return importlib.import_module(f".engine_{engine}", __package__).run_events(events, params)
+    raise LirsError(f"unknown engine {engine!r} (choose from float, {', '.join(ENGINES)})")
+
+
+def measure_parts(parts, cfg, engine, pre, params=None):
+    """One object per part, measured by the engine: each part's ROI is one frame."""
+    params = params or Params()
+    events, origins = [], []
+    for part in parts:
+        img, thr, polarity = roi_frame(part, cfg, pre)
+        h, w = img.shape
+        if w > params.MAX_W or h > params.MAX_H:
+            raise LirsError(f"part at {part.bbox[:2]} is {w}x{h} px, larger than the core's {params.MAX_W}x{params.MAX_H}")
+        regs = registers(cfg, thr)
+        regs["CTRL"] = int(polarity == "dark")
+        events += frame_events(img, regs)
+        origins.append(part.origin)
+    words = run_events(engine, events, params) if events else []
+    if len(words) != len(parts):
+        raise LirsError(f"engine {engine} returned {len(words)} records for {len(parts)} parts")
+    return [record_object(unpack(w), o) for w, o in zip(words, origins)]
+
+
+def measure_image(gray, cfg=None, engine="fixed", pre=None, reference=None):
+    """Objects of every part in a gray image; rotation against cfg.ref_angle_deg or a reference image."""
+    cfg = cfg or LirsConfig()
+    pre = pre or PreprocessConfig()
+    if reference is not None:
+        ref = reference_angle(measure_image(reference, cfg, engine, pre))
+        cfg = LirsConfig(**{**cfg.to_dict(), "ref_angle_deg": ref})
+    return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre)

@@ -1,0 +1,71 @@
+"""Generated from reference/lirs/fixed/layout.toml by lirs.fixed.gen_layout; do not edit."""
+
+VERSION = 1
+RECORD_WORDS = 34
+
+# flag name -> bit of the record's flags field
+FLAGS = {
+    "empty": 0,  # no part pixel in the frame; every derived field is 0
+    "too_small": 1,  # part area below MIN_AREA
+    "border": 2,  # bounding box touches the frame edge
+    "centrosymmetric": 3,  # 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
+    "isotropic": 4,  # inertia isotropic within ISO_THR: the axis is ill-conditioned
+    "no_split": 5,  # no candidate line gave sides differing by more than EQ_THR: direction is the axis only
+    "table_full": 6,  # line table overflowed: overlap and split not evaluated, direction is the axis only
+    "bad_line": 7,  # a line shorter or longer than the first line of the frame
+    "no_sof": 8,  # beats outside any frame were dropped since the previous record
+    "oversize": 9,  # frame wider than MAX_W or taller than MAX_H: the excess was dropped
+    "truncated": 10,  # start of frame arrived before FRAME_H lines were complete
+}
+
+# register name -> (byte offset, access, reset value, width in bits)
+REGS = {
+    "CTRL": (0x00, "rw", 0x0, 1),  # bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
+    "THRESHOLD": (0x04, "rw", 0x80, 8),  # binarisation threshold
+    "FRAME_H": (0x08, "rw", 0x0, 16),  # lines per frame; 0: a frame ends at the next start of frame
+    "ALPHA": (0x0C, "rw", 0x400000, 24),  # deviation angle between candidate lines, binary angle (2^24 per turn)
+    "ITER_LIMIT": (0x10, "rw", 0x2, 8),  # candidate lines tried, clamped to 1..N_LINES
+    "EQ_THR": (0x14, "rw", 0x28F, 17),  # sides unequal when |NP - NQ| * 2^16 > EQ_THR * N
+    "CS_THR": (0x18, "rw", 0xF333, 17),  # centrosymmetric when overlap * 2^16 >= CS_THR * N
+    "ISO_THR": (0x1C, "rw", 0xCCD, 17),  # isotropic when anisotropy * 2^16 <= ISO_THR (see SPEC.md, axis_angle)
+    "MIN_AREA": (0x20, "rw", 0x7D0, 32),  # too_small when N < MIN_AREA
+    "REF_ANGLE": (0x24, "rw", 0x0, 24),  # direction of the reference pose, binary angle
+    "ID": (0x40, "ro", 0x4C495253, 32),  # reads 'LIRS'
+    "CONFIG": (0x44, "ro", 0x0, 32),  # [3:0] XW, [7:4] YW, [12:8] RW, [19:16] N_LINES, [31:24] layout version
+    "FRAMES": (0x48, "ro", 0x0, 32),  # records emitted since reset
+    "DROPPED": (0x4C, "ro", 0x0, 32),  # beats dropped outside any frame since reset
+    "STATUS": (0x50, "ro", 0x0, 2),  # bit 0 a frame is streaming, bit 1 the post-frame engine is busy
+}
+
+# record field name -> (word, lsb, width in bits); wide fields span words, LS word first
+FIELDS = {
+    "flags": (0, 0, 16),
+    "frame_id": (0, 16, 16),
+    "width": (1, 0, 16),
+    "height": (1, 16, 16),
+    "n_used": (2, 0, 8),
+    "n_runs": (2, 16, 16),
+    "m00": (3, 0, 64),
+    "m10": (5, 0, 64),
+    "m01": (7, 0, 64),
+    "m20": (9, 0, 64),
+    "m11": (11, 0, 64),
+    "m02": (13, 0, 64),
+    "m30": (15, 0, 64),
+    "m21": (17, 0, 64),
+    "m12": (19, 0, 64),
+    "m03": (21, 0, 64),
+    "xmin": (23, 0, 16),
+    "xmax": (23, 16, 16),
+    "ymin": (24, 0, 16),
+    "ymax": (24, 16, 16),
+    "xc": (25, 0, 32),
+    "yc": (26, 0, 32),
+    "axis": (27, 0, 24),
+    "direction": (28, 0, 24),
+    "rotation": (29, 0, 24),
+    "c21": (30, 0, 24),
+    "overlap": (31, 0, 32),
+    "area_small": (32, 0, 32),
+    "area_large": (33, 0, 32),
+}

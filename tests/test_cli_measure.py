@@ -1,0 +1,156 @@
+"""The measure, sweep, sort and bench commands as a user runs them: output, files, exit codes, bad input."""
+
+import json
+import subprocess
+import sys
+
+import cv2
+import numpy as np
+import pytest
+
+from lirs.angles import angle_diff
+from lirs.scene import Placement, Scene, render
+
+
+def lirs(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "lirs.cli", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+def assert_clean_error(r):
+    assert r.returncode == 2, r.stderr
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("lirs ") and "error:" in lines[0], r.stderr
+    assert "Traceback" not in r.stderr
+
+
+@pytest.fixture(scope="module")
+def images(tmp_path_factory):
+    d = tmp_path_factory.mktemp("img")
+    paths = {}
+    for name, angle in (("ref", 10.0), ("turned", 145.0)):
+        img, _ = render(Scene(500, 400, [Placement("plate", 251.3, 198.6, angle, 300)]))
+        paths[name] = d / f"{name}.png"
+        cv2.imwrite(str(paths[name]), img)
+    two, _ = render(Scene(700, 400, [Placement("key", 180, 200, 30, 250), Placement("plate", 520, 200, 200, 250)]))
+    paths["two"] = d / "two.png"
+    cv2.imwrite(str(paths["two"]), two)
+    paths["blank"] = d / "blank.png"
+    cv2.imwrite(str(paths["blank"]), np.full((100, 120), 30, np.uint8))
+    good = paths["ref"].read_bytes()
+    paths["truncated"] = d / "truncated.png"
+    paths["truncated"].write_bytes(good[: len(good) // 3])
+    paths["garbage"] = d / "garbage.png"
+    paths["garbage"].write_bytes(b"this is not an image at all" * 10)
+    paths["empty"] = d / "empty.png"
+    paths["empty"].write_bytes(b"")
+    paths["bad_json"] = d / "bad.json"
+    paths["bad_json"].write_text("{matrix: [1, 2")
+    paths["bad_shape"] = d / "shape.json"
+    paths["bad_shape"].write_text(json.dumps({"matrix": [[1, 0], [0, 1]]}))
+    paths["singular"] = d / "singular.json"
+    paths["singular"].write_text(json.dumps([[1, 2, 3], [2, 4, 6], [0, 0, 1]]))
+    paths["identity"] = d / "identity.json"
+    paths["identity"].write_text(json.dumps({"matrix": np.eye(3).tolist()}))
+    return paths
+
+
+def test_json_rotation_against_reference(images):
+    r = lirs("measure", images["turned"], "--reference", images["ref"], "--json", "--mode", "subpixel")
+    assert r.returncode == 0, r.stderr
+    (doc,) = [json.loads(line) for line in r.stdout.splitlines()]
+    assert (doc["image"], doc["width"], doc["height"], doc["engine"], doc["mode"]) == \
+        (str(images["turned"]), 500, 400, "float", "subpixel")
+    (obj,) = doc["objects"]
+    assert doc["status"] == [] and obj["status"] == []
+    assert abs(angle_diff(obj["rotation_deg"], 135.0)) < 0.02
+    assert obj["centroid"] == pytest.approx([251.3, 198.6], abs=0.01)
+
+
+def test_table_lists_every_part(images):
+    r = lirs("measure", images["two"], images["ref"], "--ref-angle", "90", "--threshold", "otsu")
+    assert r.returncode == 0, r.stderr
+    assert "2 part(s)" in r.stdout and "1 part(s)" in r.stdout
+    assert r.stdout.count(" ok") == 3
+
+
+def test_identity_remc_and_options_are_accepted(images):
+    plain = json.loads(lirs("measure", images["two"], "--json").stdout)
+    r = lirs("measure", images["two"], "--json", "--remc", images["identity"], "--alpha", "90", "--iter-limit", "2",
+             "--denoise", "median")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert [o["direction_deg"] for o in doc["objects"]] == \
+        pytest.approx([o["direction_deg"] for o in plain["objects"]], abs=0.05)
+
+
+def test_blank_image_reports_empty(images):
+    r = lirs("measure", images["blank"], "--json")
+    assert r.returncode == 1
+    doc = json.loads(r.stdout)
+    assert doc["objects"] == [] and doc["status"] == ["empty"]
+    assert "no part found" in lirs("measure", images["blank"]).stdout
+
+
+@pytest.mark.parametrize("args", [
+    ["measure", "MISSING"],
+    ["measure", "truncated"],
+    ["measure", "garbage"],
+    ["measure", "empty"],
+    ["measure", "ref", "--reference", "garbage"],
+    ["measure", "ref", "--reference", "blank"],
+    ["measure", "ref", "--remc", "bad_json"],
+    ["measure", "ref", "--remc", "bad_shape"],
+    ["measure", "ref", "--remc", "singular"],
+    ["measure", "ref", "--remc", "MISSING"],
+    ["measure", "ref", "--threshold", "lots"],
+    ["measure", "ref", "--threshold", "300"],
+    ["measure", "ref", "--cs-thr", "1.5"],
+    ["measure", "ref", "--levels", "30"],
+    ["measure", "ref", "--config", "bad_json"],
+    ["sweep", "--step", "0"],
+    ["sweep", "--tilt", "5"],
+    ["sweep", "--width", "300", "--height", "300", "--size", "200", "--step", "120", "--out", "ref"],
+    ["sort", "--scene", "bad_json"],
+    ["sort", "--size-range", "a,b"],
+    ["bench", "--repeats", "0"],
+])
+def test_bad_input_is_one_line_and_exit_2(images, tmp_path, args):
+    resolved = [str(images[a]) if a in images else str(tmp_path / "nothing.png") if a == "MISSING" else a
+                for a in args]
+    assert_clean_error(lirs(*resolved))
+
+
+def test_sweep_writes_csv_summary_and_plots(tmp_path):
+    out = tmp_path / "sweep"
+    r = lirs("sweep", "--width", 420, "--height", 420, "--size", 300, "--step", 30, "--mode", "subpixel",
+             "--out", out)
+    assert r.returncode == 0, r.stderr
+    rows = (out / "sweep.csv").read_text().splitlines()
+    assert rows[0] == "angle,truth,measured,error,time_ms,flags" and len(rows) == 13
+    summ = json.loads((out / "summary.json").read_text())
+    assert summ["frames"] == summ["measured"] == 12 and summ["max_abs_error_deg"] < 0.02
+    for png in ("error.png", "time.png", "overlay.png"):
+        assert (out / png).read_bytes()[:4] == b"\x89PNG"
+    assert "max" in r.stdout and "rms" in r.stdout
+
+
+def test_sort_succeeds_and_fails_on_tolerance():
+    args = ["sort", "--parts", 4, "--width", 900, "--height", 700, "--shapes", "plate,key,l_bracket",
+            "--target", 45, "--seed", 2]
+    r = lirs(*args, "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert len(doc["parts"]) == 4 and doc["failed"] == 0
+    assert all(abs(p["residual"]) < 0.5 for p in doc["parts"])
+    assert lirs(*args, "--tol", 0).returncode == 1
+
+
+def test_bench_table_and_json(tmp_path):
+    out = tmp_path / "bench.json"
+    r = lirs("bench", "--repeats", 2, "--json", out)
+    assert r.returncode == 0, r.stderr
+    assert "| float LIRS, binary |" in r.stdout and "| opencv" in r.stdout
+    doc = json.loads(out.read_text())
+    assert [row["name"] for row in doc["results"]][1:] == ["float LIRS, binary", "float LIRS, subpixel"]
+    assert all(row["median_ms"] > 0 for row in doc["results"])

@@ -5,61 +5,61 @@
 `define LIRS_LAYOUT_VERSION 1
 `define LIRS_RECORD_WORDS 34
 
-`define LIRS_FLAG_EMPTY 0
-`define LIRS_FLAG_TOO_SMALL 1
-`define LIRS_FLAG_BORDER 2
-`define LIRS_FLAG_CENTROSYMMETRIC 3
-`define LIRS_FLAG_ISOTROPIC 4
-`define LIRS_FLAG_NO_SPLIT 5
-`define LIRS_FLAG_TABLE_FULL 6
-`define LIRS_FLAG_BAD_LINE 7
-`define LIRS_FLAG_NO_SOF 8
-`define LIRS_FLAG_OVERSIZE 9
-`define LIRS_FLAG_TRUNCATED 10
+`define LIRS_FLAG_EMPTY 0  // no part pixel in the frame; every derived field is 0
+`define LIRS_FLAG_TOO_SMALL 1  // part area below MIN_AREA
+`define LIRS_FLAG_BORDER 2  // bounding box touches the frame edge
+`define LIRS_FLAG_CENTROSYMMETRIC 3  // 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
+`define LIRS_FLAG_ISOTROPIC 4  // inertia isotropic within ISO_THR: the axis is ill-conditioned
+`define LIRS_FLAG_NO_SPLIT 5  // no candidate line gave sides differing by more than EQ_THR: direction is the axis only
+`define LIRS_FLAG_TABLE_FULL 6  // line table overflowed: overlap and split not evaluated, direction is the axis only
+`define LIRS_FLAG_BAD_LINE 7  // a line shorter or longer than the first line of the frame
+`define LIRS_FLAG_NO_SOF 8  // beats outside any frame were dropped since the previous record
+`define LIRS_FLAG_OVERSIZE 9  // frame wider than MAX_W or taller than MAX_H: the excess was dropped
+`define LIRS_FLAG_TRUNCATED 10  // start of frame arrived before FRAME_H lines were complete
 
-`define LIRS_REG_CTRL 8'h00
+`define LIRS_REG_CTRL 8'h00  // rw: bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
 `define LIRS_REG_CTRL_RESET 32'h0
 `define LIRS_REG_CTRL_WIDTH 1
-`define LIRS_REG_THRESHOLD 8'h04
+`define LIRS_REG_THRESHOLD 8'h04  // rw: binarisation threshold
 `define LIRS_REG_THRESHOLD_RESET 32'h80
 `define LIRS_REG_THRESHOLD_WIDTH 8
-`define LIRS_REG_FRAME_H 8'h08
+`define LIRS_REG_FRAME_H 8'h08  // rw: lines per frame; 0: a frame ends at the next start of frame
 `define LIRS_REG_FRAME_H_RESET 32'h0
 `define LIRS_REG_FRAME_H_WIDTH 16
-`define LIRS_REG_ALPHA 8'h0C
+`define LIRS_REG_ALPHA 8'h0C  // rw: deviation angle between candidate lines, binary angle (2^24 per turn)
 `define LIRS_REG_ALPHA_RESET 32'h400000
 `define LIRS_REG_ALPHA_WIDTH 24
-`define LIRS_REG_ITER_LIMIT 8'h10
+`define LIRS_REG_ITER_LIMIT 8'h10  // rw: candidate lines tried, clamped to 1..N_LINES
 `define LIRS_REG_ITER_LIMIT_RESET 32'h2
 `define LIRS_REG_ITER_LIMIT_WIDTH 8
-`define LIRS_REG_EQ_THR 8'h14
+`define LIRS_REG_EQ_THR 8'h14  // rw: sides unequal when |NP - NQ| * 2^16 > EQ_THR * N
 `define LIRS_REG_EQ_THR_RESET 32'h28F
 `define LIRS_REG_EQ_THR_WIDTH 17
-`define LIRS_REG_CS_THR 8'h18
+`define LIRS_REG_CS_THR 8'h18  // rw: centrosymmetric when overlap * 2^16 >= CS_THR * N
 `define LIRS_REG_CS_THR_RESET 32'hF333
 `define LIRS_REG_CS_THR_WIDTH 17
-`define LIRS_REG_ISO_THR 8'h1C
+`define LIRS_REG_ISO_THR 8'h1C  // rw: isotropic when anisotropy * 2^16 <= ISO_THR (see SPEC.md, axis_angle)
 `define LIRS_REG_ISO_THR_RESET 32'hCCD
 `define LIRS_REG_ISO_THR_WIDTH 17
-`define LIRS_REG_MIN_AREA 8'h20
+`define LIRS_REG_MIN_AREA 8'h20  // rw: too_small when N < MIN_AREA
 `define LIRS_REG_MIN_AREA_RESET 32'h7D0
 `define LIRS_REG_MIN_AREA_WIDTH 32
-`define LIRS_REG_REF_ANGLE 8'h24
+`define LIRS_REG_REF_ANGLE 8'h24  // rw: direction of the reference pose, binary angle
 `define LIRS_REG_REF_ANGLE_RESET 32'h0
 `define LIRS_REG_REF_ANGLE_WIDTH 24
-`define LIRS_REG_ID 8'h40
+`define LIRS_REG_ID 8'h40  // ro: reads 'LIRS'
 `define LIRS_REG_ID_RESET 32'h4C495253
 `define LIRS_REG_ID_WIDTH 32
-`define LIRS_REG_CONFIG 8'h44
+`define LIRS_REG_CONFIG 8'h44  // ro: [3:0] XW, [7:4] YW, [12:8] RW, [19:16] N_LINES, [31:24] layout version
 `define LIRS_REG_CONFIG_RESET 32'h0
 `define LIRS_REG_CONFIG_WIDTH 32
-`define LIRS_REG_FRAMES 8'h48
+`define LIRS_REG_FRAMES 8'h48  // ro: records emitted since reset
 `define LIRS_REG_FRAMES_RESET 32'h0
 `define LIRS_REG_FRAMES_WIDTH 32
-`define LIRS_REG_DROPPED 8'h4C
+`define LIRS_REG_DROPPED 8'h4C  // ro: beats dropped outside any frame since reset
 `define LIRS_REG_DROPPED_RESET 32'h0
 `define LIRS_REG_DROPPED_WIDTH 32
-`define LIRS_REG_STATUS 8'h50
+`define LIRS_REG_STATUS 8'h50  // ro: bit 0 a frame is streaming, bit 1 the post-frame engine is busy
 `define LIRS_REG_STATUS_RESET 32'h0
 `define LIRS_REG_STATUS_WIDTH 2
 

@@ -8,6 +8,7 @@ from ..errors import LirsError
 from ..measure import MODES, measure_image, reference_angle
 from ..preprocess import PreprocessConfig, read_gray
 from ..remc import load_matrix
+from . import number_pair
 
 ENGINES = ("float", "fixed", "rtl", "hls")
 # command-line option -> LirsConfig field
@@ -78,19 +79,11 @@ def settings(args):
     return cfg, pre
 
 
-def parse_levels(text):
-    try:
-        lo, hi = (float(v) for v in text.split(","))
-    except ValueError:
-        raise LirsError(f"--levels takes LO,HI (two gray levels), not {text!r}") from None
-    return lo, hi
-
-
 def measurer(args, pre):
     """callable(gray, cfg) -> objects for the chosen engine."""
     if args.engine == "float":
         remc = load_matrix(args.remc) if args.remc else None
-        levels = parse_levels(args.levels) if args.levels else None
+        levels = number_pair(args.levels, "--levels", "LO,HI (two gray levels)") if args.levels else None
         return lambda gray, cfg: measure_image(gray, cfg, args.mode, remc, pre, levels=levels)
     if args.mode != "binary" or args.remc or args.levels:
         raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")

@@ -4,6 +4,7 @@ import dataclasses
 
 from ..camera import CameraPose, aimed_at, image_to_plane, pixel_scale
 from ..errors import LirsError
+from . import number_pair
 from .calibrate import parse_pattern
 from ..scene import Placement, Scene, load_truth, random_scene, render, render_chessboard, save
 from ..shapes import SHAPE_NAMES
@@ -35,12 +36,7 @@ def register(sub):
 
 
 def _camera(args):
-    alpha, beta = 0.0, 0.0
-    if args.tilt:
-        try:
-            alpha, beta = (float(v) for v in args.tilt.split(","))
-        except ValueError:
-            raise LirsError(f"--tilt must be ALPHA,BETA in degrees, not {args.tilt!r}") from None
+    alpha, beta = number_pair(args.tilt, "--tilt", "ALPHA,BETA in degrees") if args.tilt else (0.0, 0.0)
     return aimed_at(CameraPose(width=args.width, height=args.height, alpha_deg=alpha, beta_deg=beta))
 
 

@@ -9,15 +9,8 @@ from ..errors import LirsError
 from ..scene import render
 from ..shapes import SHAPE_NAMES
 from ..sweep import Progress, SweepSpec, main_object, run as run_sweep, summary
+from . import number_pair
 from .measure import add_engine_args, add_settings_args, measurer, settings
-
-
-def parse_tilt(text):
-    try:
-        alpha, beta = (float(v) for v in text.split(","))
-    except ValueError:
-        raise LirsError(f"--tilt takes ALPHA,BETA in degrees, not {text!r}") from None
-    return alpha, beta
 
 
 def write_outputs(out, rows, summ, ref, last):
@@ -47,7 +40,7 @@ def run(args):
     measure = measurer(args, pre)
     spec = SweepSpec(shape=args.shape, size=args.size, width=args.width, height=args.height, start=args.start,
                      stop=args.stop, step=args.step, noise=args.noise, blur=args.blur, seed=args.seed,
-                     tilt=parse_tilt(args.tilt) if args.tilt else None)
+                     tilt=number_pair(args.tilt, "--tilt", "ALPHA,BETA in degrees") if args.tilt else None)
     angles = spec.angles()
     rows, ref = run_sweep(spec, lambda gray: measure(gray, cfg), Progress(len(angles), "sweep"))
     summ = summary(rows, spec)

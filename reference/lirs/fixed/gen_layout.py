@@ -44,53 +44,37 @@ def python_module(spec):
     return "\n".join(lines)
 
 
-def c_header(spec):
-    lines = [f"// {HEADER}", "#ifndef LIRS_LAYOUT_H", "#define LIRS_LAYOUT_H", "",
-             f"#define LIRS_LAYOUT_VERSION {spec['version']}", f"#define LIRS_RECORD_WORDS {spec['record_words']}", ""]
-    for f in spec["flag"]:
-        lines.append(f"#define LIRS_FLAG_{f['name'].upper()} {f['bit']}  // {f['doc']}")
+# C and Verilog headers differ only in syntax: (comment, directive, guard, hex offset, hex reset) per language
+SYNTAX = {
+    "c": ("//", "#", "LIRS_LAYOUT_H", lambda v: f"0x{v:02X}", lambda v: f"0x{v:X}u"),
+    "verilog": ("//", "`", "LIRS_LAYOUT_VH", lambda v: f"8'h{v:02X}", lambda v: f"32'h{v:X}"),
+}
+
+
+def header(spec, lang):
+    comment, d, guard, offset, reset = SYNTAX[lang]
+    lines = [f"{comment} {HEADER}", f"{d}ifndef {guard}", f"{d}define {guard}", "",
+             f"{d}define LIRS_LAYOUT_VERSION {spec['version']}", f"{d}define LIRS_RECORD_WORDS {spec['record_words']}", ""]
+    lines += [f"{d}define LIRS_FLAG_{f['name'].upper()} {f['bit']}  {comment} {f['doc']}" for f in spec["flag"]]
     lines.append("")
     for r in spec["reg"]:
         n = r["name"]
-        lines.append(f"#define LIRS_REG_{n} 0x{r['offset']:02X}  // {r['access']}: {r['doc']}")
-        lines.append(f"#define LIRS_REG_{n}_RESET 0x{r['reset']:X}u")
-        lines.append(f"#define LIRS_REG_{n}_WIDTH {r['width']}")
+        lines.append(f"{d}define LIRS_REG_{n} {offset(r['offset'])}  {comment} {r['access']}: {r['doc']}")
+        lines.append(f"{d}define LIRS_REG_{n}_RESET {reset(r['reset'])}")
+        lines.append(f"{d}define LIRS_REG_{n}_WIDTH {r['width']}")
     lines.append("")
     for f in spec["field"]:
         n = f["name"].upper()
-        lines.append(f"#define LIRS_FIELD_{n}_WORD {f['word']}")
-        lines.append(f"#define LIRS_FIELD_{n}_LSB {f['lsb']}")
-        lines.append(f"#define LIRS_FIELD_{n}_WIDTH {f['width']}")
-    lines += ["", "#endif", ""]
-    return "\n".join(lines)
-
-
-def verilog_header(spec):
-    lines = [f"// {HEADER}", "`ifndef LIRS_LAYOUT_VH", "`define LIRS_LAYOUT_VH", "",
-             f"`define LIRS_LAYOUT_VERSION {spec['version']}", f"`define LIRS_RECORD_WORDS {spec['record_words']}", ""]
-    for f in spec["flag"]:
-        lines.append(f"`define LIRS_FLAG_{f['name'].upper()} {f['bit']}")
-    lines.append("")
-    for r in spec["reg"]:
-        n = r["name"]
-        lines.append(f"`define LIRS_REG_{n} 8'h{r['offset']:02X}")
-        lines.append(f"`define LIRS_REG_{n}_RESET 32'h{r['reset']:X}")
-        lines.append(f"`define LIRS_REG_{n}_WIDTH {r['width']}")
-    lines.append("")
-    for f in spec["field"]:
-        n = f["name"].upper()
-        lines.append(f"`define LIRS_FIELD_{n}_WORD {f['word']}")
-        lines.append(f"`define LIRS_FIELD_{n}_LSB {f['lsb']}")
-        lines.append(f"`define LIRS_FIELD_{n}_WIDTH {f['width']}")
-    lines += ["", "`endif", ""]
+        lines += [f"{d}define LIRS_FIELD_{n}_{k.upper()} {f[k]}" for k in ("word", "lsb", "width")]
+    lines += ["", f"{d}endif", ""]
     return "\n".join(lines)
 
 
 def outputs(spec):
     return {
         HERE / "layout.py": python_module(spec),
-        REPO / "hls" / "lirs_layout.h": c_header(spec),
-        REPO / "rtl" / "lirs_layout.vh": verilog_header(spec),
+        REPO / "hls" / "lirs_layout.h": header(spec, "c"),
+        REPO / "rtl" / "lirs_layout.vh": header(spec, "verilog"),
     }
 
 

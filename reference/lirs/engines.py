@@ -64,8 +64,8 @@ def roi_frame(part, cfg, pre):
 NO_DIRECTION = {"empty", "too_small", "no_split", "table_full", "isotropic"}
 
 
-def record_object(f, origin):
-    """The float reference's object schema from a record's fields (ROI at origin).
+def record_object(f, origin, alpha):
+    """The float reference's object schema from a record's fields (ROI at origin; ALPHA register alpha).
 
     Undefined quantities are None, as in the float reference: the axis of an isotropic part and the
     direction of any part flagged NO_DIRECTION.
@@ -88,7 +88,8 @@ def record_object(f, origin):
         "c21_deg": f["c21"] * deg if n else None,
         "status": status,
         "lirs": {"n": f["n_used"], "areas": [f["area_small"], f["area_large"]] if f["n_used"] else None,
-                 "overlap": f["overlap"] / n if n else None},
+                 "line_deg": (f["axis"] + f["n_used"] * alpha) % (1 << (ANGLE_W - 1)) * deg if f["n_used"] else None,
+                 "vector": None, "overlap": f["overlap"] / n if n else None},
         "record": f,
     }
 
@@ -126,7 +127,8 @@ def measure_parts(parts, cfg, engine, pre, params=None):
     words = run_events(engine, events, params) if events else []
     if len(words) != len(parts):
         raise LirsError(f"engine {engine} returned {len(words)} records for {len(parts)} parts")
-    return [record_object(unpack(w), o) for w, o in zip(words, origins)]
+    alpha = registers(cfg)["ALPHA"]
+    return [record_object(unpack(w), o, alpha) for w, o in zip(words, origins)]
 
 
 def measure_image(gray, cfg=None, engine="fixed", pre=None, reference=None):

@@ -68,6 +68,9 @@ def plot_overlay(panels, path, ref_deg=None):
                 _arrow(ax, cx, cy, r * math.cos(math.radians(ref_deg)), -r * math.sin(math.radians(ref_deg)),
                        "purple")
             vec = obj["lirs"].get("vector")
+            if vec is None and obj["direction_deg"] is not None:   # the core reports the angle only
+                r = 0.3 * half
+                vec = (r * math.cos(math.radians(obj["direction_deg"])), -r * math.sin(math.radians(obj["direction_deg"])))
             if vec is not None:
                 _arrow(ax, cx, cy, vec[0], vec[1], "red")
         ax.set_title(title, fontsize=9)

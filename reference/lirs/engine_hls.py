@@ -11,7 +11,7 @@ from pathlib import Path
 
 from .errors import LirsError
 from .fixed.params import Params
-from .fixed.vectors import MAGIC, beats_bytes
+from .fixed.vectors import write_case
 
 ROOT = Path(__file__).resolve().parents[2]
 HLS_DIR = ROOT / "hls"
@@ -45,33 +45,13 @@ def runner(params=None):
     return out / "lirs_hls"
 
 
-def write_events(folder, name, events, params):
-    """NAME.vec / NAME.beats holding the events (register writes and resets at their beats), no records."""
-    folder = Path(folder)
-    lines, chunks, beat = [], [], 0
-    for ev in events:
-        if ev[0] == "write":
-            lines.append(f"write {beat} {ev[1]} {int(ev[2])}")
-        elif ev[0] == "reset":
-            lines.append(f"reset {beat}")
-        else:
-            chunks.append(beats_bytes(*ev[1:]))
-            beat += len(ev[1])
-    (folder / f"{name}.beats").write_bytes(b"".join(chunks))
-    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES}",
-            f"beats {name}.beats {beat}"]
-    path = folder / f"{name}.vec"
-    path.write_text("\n".join(head + lines) + "\n")
-    return path
-
-
 def run_events(events, params=None):
     """Record words of every frame the events close, from the HLS core's C simulation."""
     params = params or Params()
     exe = runner(params)
     with tempfile.TemporaryDirectory(prefix="lirs-hls-") as tmp:
-        vec = write_events(tmp, "case", events, params)
-        done = subprocess.run([str(exe), str(vec)], capture_output=True, text=True)
+        write_case(tmp, "case", events, params, expect=False)
+        done = subprocess.run([str(exe), str(Path(tmp) / "case.vec")], capture_output=True, text=True)
     if done.returncode:
         raise LirsError(f"HLS C simulation failed: {_last_line(done.stderr, f'exit status {done.returncode}')}")
     return [[int(w, 16) for w in line.split()[2:]] for line in done.stdout.splitlines() if line.startswith("record ")]

@@ -76,27 +76,30 @@ def _inter_lines(i, inter):
     return out
 
 
-def write_case(folder, name, events, params=None):
-    """Run the golden model over events and write NAME.vec / NAME.beats; returns the results.
+def write_case(folder, name, events, params=None, expect=True):
+    """Write NAME.vec / NAME.beats for the events; with expect, the golden model's records and
+    intermediate values are included and its results returned, else only the stimulus (returns None).
 
     events: ("write", REG, value), ("reset",) or ("beats", tdata, tuser, tlast), in stream order.
     """
     params = params or Params()
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    core = Core(params, per_row=True)
+    core = Core(params, per_row=True) if expect else None
     lines, chunks, results, beat = [], [], [], 0
     for ev in events:
         if ev[0] == "write":
-            core.write(ev[1], ev[2])
             lines.append(f"write {beat} {ev[1]} {int(ev[2])}")
+            if core:
+                core.write(ev[1], ev[2])
         elif ev[0] == "reset":
-            core.reset()
             lines.append(f"reset {beat}")
+            if core:
+                core.reset()
         else:
             data, user, last = ev[1:]
             chunks.append(beats_bytes(data, user, last))
-            for r in core.feed(data, user, last):
+            for r in core.feed(data, user, last) if core else ():
                 i = len(results)
                 results.append(r)
                 lines.append(f"record {i} " + " ".join(f"{w:08x}" for w in r.words))
@@ -106,7 +109,7 @@ def write_case(folder, name, events, params=None):
     head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES}",
             f"beats {name}.beats {beat}"]
     (folder / f"{name}.vec").write_text("\n".join(head + lines) + "\n")
-    return results
+    return results if expect else None
 
 
 def read_case(path):

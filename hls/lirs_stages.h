@@ -1,0 +1,84 @@
+// What the streaming stage hands to the post-frame stage: the channels of the top-level DATAFLOW.
+#ifndef LIRS_STAGES_H
+#define LIRS_STAGES_H
+
+#include "lirs_core.h"
+
+namespace lirs {
+
+// The rw registers of SPEC 6.1, as latched at a frame's SOF.
+struct Regs {
+    ap_uint<LIRS_REG_CTRL_WIDTH> ctrl;
+    ap_uint<LIRS_REG_THRESHOLD_WIDTH> threshold;
+    ap_uint<LIRS_REG_FRAME_H_WIDTH> frame_h;
+    ap_uint<LIRS_REG_ALPHA_WIDTH> alpha;
+    ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit;
+    ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr;
+    ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr;
+    ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr;
+    ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area;
+    ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle;
+};
+
+struct Moments {
+    ap_uint<MW(0, 0)> m00;
+    ap_uint<MW(1, 0)> m10;
+    ap_uint<MW(0, 1)> m01;
+    ap_uint<MW(2, 0)> m20;
+    ap_uint<MW(1, 1)> m11;
+    ap_uint<MW(0, 2)> m02;
+    ap_uint<MW(3, 0)> m30;
+    ap_uint<MW(2, 1)> m21;
+    ap_uint<MW(1, 2)> m12;
+    ap_uint<MW(0, 3)> m03;
+};
+
+// A closed frame: everything the post-frame stage needs besides the line table.
+struct Frame {
+    Regs regs;
+    ap_uint<16> id;
+    ap_uint<16> flags;  // stream flags (no_sof, bad_line, oversize, truncated, table_full), record bits
+    w_t width;
+    h_t height;
+    Moments m;
+    x_t xmin, xmax;
+    y_t ymin, ymax;
+    run_idx_t n_runs;
+};
+
+// Line-table events of one frame at one beat, in this order: a run ended (stored if the table has room),
+// the line ended (rowend), the frame closed.
+struct TablePart {
+    bool run;
+    x_t xa, xb;
+    bool eol;
+    bool close;
+};
+
+enum TokenKind { TOKEN_BEAT = 0, TOKEN_RESET = 1, TOKEN_END = 2 };
+
+// A SOF beat can close one frame (prev: its cut line and its close) and carry events of the frame it
+// opens (cur: a one-pixel first line, which may also close it): one token per beat keeps II = 1.
+struct Token {
+    ap_uint<2> kind;
+    TablePart prev, cur;
+};
+
+// Tokens of one frame: at most one per stored run plus one per line plus its close.
+constexpr int TOKEN_DEPTH = MAX_RUNS + MAX_H + 2;
+
+void stream_stage(hls::stream<video_beat>& video, hls::stream<Token>& tokens, hls::stream<Frame>& closed_sof,
+                  hls::stream<Frame>& closed_eol, ap_uint<LIRS_REG_CTRL_WIDTH> ctrl,
+                  ap_uint<LIRS_REG_THRESHOLD_WIDTH> threshold, ap_uint<LIRS_REG_FRAME_H_WIDTH> frame_h,
+                  ap_uint<LIRS_REG_ALPHA_WIDTH> alpha, ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit,
+                  ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr, ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr,
+                  ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr, ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area,
+                  ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<32> n_beats, ap_uint<1> soft_reset,
+                  ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
+
+void post_stage(hls::stream<Token>& tokens, hls::stream<Frame>& closed_sof, hls::stream<Frame>& closed_eol,
+                hls::stream<result_word>& result, ap_uint<32> n_beats, ap_uint<32>& frames);
+
+}  // namespace lirs
+
+#endif

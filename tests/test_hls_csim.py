@@ -1,0 +1,81 @@
+"""The HLS core (hls/) in C simulation against the golden model, record word for record word."""
+
+import re
+import subprocess
+
+import numpy as np
+import pytest
+
+from lirs import engine_hls
+from lirs.engines import run_events
+from lirs.fixed.cases import fault_cases, frame_events, random_frames, suite
+from lirs.fixed.core import frame_beats
+from lirs.fixed.params import Params
+from lirs.fixed.vectors import write_case
+
+
+@pytest.fixture(scope="module")
+def runner():
+    return engine_hls.runner(Params())
+
+
+@pytest.fixture(scope="module")
+def quick_suite(tmp_path_factory):
+    """The quick vector suite (scenes, constrained-random frames, every fault) and its record counts."""
+    folder = tmp_path_factory.mktemp("vectors")
+    counts = {name: len(write_case(folder, name, events)) for name, events in suite("quick").items()}
+    return folder, counts
+
+
+def check(runner, vec):
+    return subprocess.run([str(runner), "--check", str(vec)], capture_output=True, text=True)
+
+
+def test_quick_suite_is_bit_exact(runner, quick_suite):
+    folder, counts = quick_suite
+    assert any(n.startswith("scene_") for n in counts) and any(n.startswith("fault_") for n in counts)
+    for name, count in counts.items():
+        done = check(runner, folder / f"{name}.vec")
+        assert done.returncode == 0, done.stderr
+        assert f"{count} records checked, 0 mismatching" in done.stderr
+        assert len(re.findall(r"^record \d+( [0-9a-f]{8}){34}$", done.stdout, re.M)) == count
+
+
+def test_check_names_the_mismatching_fields(runner, quick_suite, tmp_path):
+    folder, _ = quick_suite
+    (tmp_path / "fault_tiny_frames.beats").write_bytes((folder / "fault_tiny_frames.beats").read_bytes())
+    lines = (folder / "fault_tiny_frames.vec").read_text().splitlines()
+    k = next(i for i, line in enumerate(lines) if line.startswith("record 3 "))
+    words = lines[k].split()
+    words[2 + 5] = f"{int(words[2 + 5], 16) ^ 1:08x}"        # m10, low word
+    words[2 + 28] = f"{int(words[2 + 28], 16) ^ 0x10:08x}"   # direction
+    lines[k] = " ".join(words)
+    (tmp_path / "fault_tiny_frames.vec").write_text("\n".join(lines) + "\n")
+    done = check(runner, tmp_path / "fault_tiny_frames.vec")
+    assert done.returncode == 1
+    assert "record 3 differs in: m10 direction" in done.stderr
+
+    (tmp_path / "fault_tiny_frames.vec").write_text("\n".join(lines[:k]) + "\n")
+    done = check(runner, tmp_path / "fault_tiny_frames.vec")
+    assert done.returncode == 1
+    assert "4 records, expected 3" in done.stderr
+
+
+def test_other_parameter_set_through_the_engine():
+    """Small frame and table limits (oversize and table_full in ordinary frames), three candidate lines,
+    every fault, full-frame parts at the width limits, and register writes in the middle of a frame."""
+    p = Params(MAX_W=64, MAX_H=48, MAX_RUNS=40, N_LINES=3)
+    events = random_frames(3, 40, p, max_size=80)
+    for case in fault_cases(p).values():
+        events += case
+    full = np.full((p.MAX_H, p.MAX_W), 255, np.uint8)
+    events += frame_events(full)
+    events += frame_events(np.where(np.indices(full.shape).sum(0) % 3 == 0, 255, 0).astype(np.uint8))
+    d, u, l = frame_beats(np.tile(np.arange(0, 250, 10, dtype=np.uint8), (30, 1)))
+    half = len(d) // 2
+    events += [("write", "FRAME_H", 0), ("write", "THRESHOLD", 100), ("beats", d[:half], u[:half], l[:half]),
+               ("write", "THRESHOLD", 30), ("write", "CTRL", 1), ("beats", d[half:], u[half:], l[half:])]
+    events += frame_events(full[:20, :30])
+    want = run_events("fixed", events, p)
+    assert len(want) == 40 + 24 + 4  # random frames, fault cases, the four frames above
+    assert engine_hls.run_events(events, p) == want

@@ -76,6 +76,6 @@ def test_other_parameter_set_through_the_engine():
     events += [("write", "FRAME_H", 0), ("write", "THRESHOLD", 100), ("beats", d[:half], u[:half], l[:half]),
                ("write", "THRESHOLD", 30), ("write", "CTRL", 1), ("beats", d[half:], u[half:], l[half:])]
     events += frame_events(full[:20, :30])
-    want = run_events("fixed", events, p)
+    want, _ = run_events("fixed", events, p)
     assert len(want) == 40 + 24 + 4  # random frames, fault cases, the four frames above
-    assert engine_hls.run_events(events, p) == want
+    assert engine_hls.run_events(events, p)[0] == want

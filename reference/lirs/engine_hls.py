@@ -6,12 +6,11 @@ first use for the parameter set, and returns the 34 record words of every frame.
 """
 
 import subprocess
-import tempfile
 from pathlib import Path
 
 from .errors import LirsError
 from .fixed.params import Params
-from .fixed.vectors import write_case
+from .fixed.vectors import replay
 
 ROOT = Path(__file__).resolve().parents[2]
 HLS_DIR = ROOT / "hls"
@@ -46,12 +45,6 @@ def runner(params=None):
 
 
 def run_events(events, params=None):
-    """Record words of every frame the events close, from the HLS core's C simulation."""
+    """Record words (and per-record extras) of every frame the events close, from the C simulation."""
     params = params or Params()
-    exe = runner(params)
-    with tempfile.TemporaryDirectory(prefix="lirs-hls-") as tmp:
-        write_case(tmp, "case", events, params, expect=False)
-        done = subprocess.run([str(exe), str(Path(tmp) / "case.vec")], capture_output=True, text=True)
-    if done.returncode:
-        raise LirsError(f"HLS C simulation failed: {_last_line(done.stderr, f'exit status {done.returncode}')}")
-    return [[int(w, 16) for w in line.split()[2:]] for line in done.stdout.splitlines() if line.startswith("record ")]
+    return replay(runner(params), events, params, "HLS C simulation")

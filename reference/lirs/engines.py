@@ -95,7 +95,8 @@ def record_object(f, origin, alpha):
 
 
 def run_events(engine, events, params):
-    """Record words of every frame in events, from the named engine."""
+    """Record words of every frame in events from the named engine, and per record a dict of the
+    engine's extra numbers (the RTL harness reports the post-frame latency in cycles)."""
     if engine == "fixed":
         core, out = Core(params), []
         for ev in events:
@@ -105,7 +106,7 @@ def run_events(engine, events, params):
                 core.reset()
             else:
                 out += [r.words for r in core.feed(*ev[1:])]
-        return out
+        return out, [{} for _ in out]
     if engine in ("rtl", "hls"):
         return importlib.import_module(f".engine_{engine}", __package__).run_events(events, params)
     raise LirsError(f"unknown engine {engine!r} (choose from float, {', '.join(ENGINES)})")
@@ -124,11 +125,14 @@ def measure_parts(parts, cfg, engine, pre, params=None):
         regs["CTRL"] = int(polarity == "dark")
         events += frame_events(img, regs)
         origins.append(part.origin)
-    words = run_events(engine, events, params) if events else []
+    words, extras = run_events(engine, events, params) if events else ([], [])
     if len(words) != len(parts):
         raise LirsError(f"engine {engine} returned {len(words)} records for {len(parts)} parts")
     alpha = registers(cfg)["ALPHA"]
-    return [record_object(unpack(w), o, alpha) for w, o in zip(words, origins)]
+    objects = [record_object(unpack(w), o, alpha) for w, o in zip(words, origins)]
+    for obj, extra in zip(objects, extras):
+        obj["core"] = extra
+    return objects
 
 
 def measure_image(gray, cfg=None, engine="fixed", pre=None, reference=None):

@@ -25,6 +25,8 @@ NAME.vec     text, one directive per line, fields separated by single spaces, '#
 Directives after `beats` appear in stream order: all writes/resets for beat B come before B's records.
 """
 
+import subprocess
+import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -149,3 +151,29 @@ def read_case(path):
     if beats is not None and pos < len(beats[0]):
         events.append(("beats",) + tuple(b[pos:] for b in beats))
     return params, events, records
+
+
+def replay(exe, events, params, what):
+    """Run a C++ bench (the HLS runner or the Verilator harness) over events written as a case.
+
+    Returns the record words of every frame and, per record, the bench's extra numbers (its
+    `latency I CYCLES` lines) as dicts.
+    """
+    with tempfile.TemporaryDirectory(prefix="lirs-case-") as tmp:
+        write_case(tmp, "case", events, params, expect=False)
+        try:
+            done = subprocess.run([str(exe), str(Path(tmp) / "case.vec")], capture_output=True, text=True)
+        except OSError as exc:
+            raise LirsError(f"cannot run the {what}: {exc.strerror}") from None
+    if done.returncode:
+        last = (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]
+        raise LirsError(f"{what} failed: {last}")
+    records, extras = [], []
+    for line in done.stdout.splitlines():
+        f = line.split()
+        if f[0] == "record":
+            records.append([int(w, 16) for w in f[2:]])
+            extras.append({})
+        elif f[0] == "latency":
+            extras[int(f[1])]["latency_cycles"] = int(f[2])
+    return records, extras

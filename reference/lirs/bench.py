@@ -14,6 +14,8 @@ import cv2
 from .measure import measure_image
 from .scene import Placement, Scene, render
 
+PAPER_MS = 62.1136     # the paper's mean time per angle: C++, OpenCV 3.2, i5-6300HQ, 1628x1236 (section 3.3.2)
+
 
 def bench_frame(shape="plate", size=420.0, width=1628, height=1236, angle=37.0):
     scene = Scene(width, height, [Placement(shape, (width - 1) / 2 + 0.27, (height - 1) / 2 + 0.19, angle, size)])
@@ -58,7 +60,9 @@ def time_rows(rows, gray, repeats=30, warmup=2):
 
 def markdown(results, frame_desc):
     lines = [f"Time per frame, {frame_desc} (median of {results[0]['repeats']} runs)", "",
-             "| engine | median (ms) | min (ms) | frames/s |", "| --- | ---: | ---: | ---: |"]
+             "| engine | median (ms) | min (ms) | frames/s | speed-up vs paper |", "| --- | ---: | ---: | ---: | ---: |",
+             f"| paper: C++/OpenCV 3.2, i5-6300HQ (reported) | {PAPER_MS:.2f} | | {1e3 / PAPER_MS:.0f} | 1.0 |"]
     for r in results:
-        lines.append(f"| {r['name']} | {r['median_ms']:.2f} | {r['min_ms']:.2f} | {1e3 / r['median_ms']:.0f} |")
+        lines.append(f"| {r['name']} | {r['median_ms']:.2f} | {r['min_ms']:.2f} | {1e3 / r['median_ms']:.0f} | "
+                     f"{PAPER_MS / r['median_ms']:.1f} |")
     return "\n".join(lines)

@@ -1,0 +1,137 @@
+`default_nettype none
+// LIRS rotation-angle core (reference/SPEC.md): AXI4-Stream video in, one 34-word record per frame out,
+// configuration over AXI4-Lite. lirs_regs -> lirs_stream (streaming stage) -> post_engine (post-frame
+// stage); the two stages meet at a frame descriptor and the double-buffered line table.
+module lirs_core #(
+    parameter MAX_W    = 2048,
+    parameter MAX_H    = 2048,
+    parameter MAX_RUNS = 4096,
+    parameter N_LINES  = 2
+) (
+    input  wire        clk,
+    input  wire        rst,
+    input  wire [7:0]  s_axis_video_tdata,
+    input  wire        s_axis_video_tvalid,
+    output wire        s_axis_video_tready,
+    input  wire        s_axis_video_tuser,
+    input  wire        s_axis_video_tlast,
+    input  wire [7:0]  s_axil_awaddr,
+    input  wire        s_axil_awvalid,
+    output wire        s_axil_awready,
+    input  wire [31:0] s_axil_wdata,
+    input  wire [3:0]  s_axil_wstrb,
+    input  wire        s_axil_wvalid,
+    output wire        s_axil_wready,
+    output wire [1:0]  s_axil_bresp,
+    output wire        s_axil_bvalid,
+    input  wire        s_axil_bready,
+    input  wire [7:0]  s_axil_araddr,
+    input  wire        s_axil_arvalid,
+    output wire        s_axil_arready,
+    output wire [31:0] s_axil_rdata,
+    output wire [1:0]  s_axil_rresp,
+    output wire        s_axil_rvalid,
+    input  wire        s_axil_rready,
+    output wire [31:0] m_axis_rec_tdata,
+    output wire        m_axis_rec_tvalid,
+    input  wire        m_axis_rec_tready,
+    output wire        m_axis_rec_tlast
+);
+    localparam XW = $clog2(MAX_W);
+    localparam YW = $clog2(MAX_H);
+    localparam RW = $clog2(MAX_RUNS + 1);
+
+    wire [0:0]  cfg_ctrl;
+    wire [7:0]  cfg_threshold, cfg_iter_limit;
+    wire [15:0] cfg_frame_h;
+    wire [23:0] cfg_alpha, cfg_ref_angle;
+    wire [16:0] cfg_eq_thr, cfg_cs_thr, cfg_iso_thr;
+    wire [31:0] cfg_min_area, dropped;
+    wire        in_frame, busy;
+    reg  [31:0] frames;
+
+    always @(posedge clk)
+        if (rst) frames <= 32'd0;
+        else if (m_axis_rec_tvalid && m_axis_rec_tready && m_axis_rec_tlast) frames <= frames + 32'd1;
+
+    lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) regs (
+        .clk(clk), .rst(rst),
+        .s_axil_awaddr(s_axil_awaddr), .s_axil_awvalid(s_axil_awvalid), .s_axil_awready(s_axil_awready),
+        .s_axil_wdata(s_axil_wdata), .s_axil_wstrb(s_axil_wstrb), .s_axil_wvalid(s_axil_wvalid),
+        .s_axil_wready(s_axil_wready), .s_axil_bresp(s_axil_bresp), .s_axil_bvalid(s_axil_bvalid),
+        .s_axil_bready(s_axil_bready), .s_axil_araddr(s_axil_araddr), .s_axil_arvalid(s_axil_arvalid),
+        .s_axil_arready(s_axil_arready), .s_axil_rdata(s_axil_rdata), .s_axil_rresp(s_axil_rresp),
+        .s_axil_rvalid(s_axil_rvalid), .s_axil_rready(s_axil_rready),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
+        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
+        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
+        .frames(frames), .dropped(dropped), .in_frame(in_frame), .busy(busy));
+
+    // frame descriptor and line-table read ports between the two stages
+    wire                      desc_valid, desc_ready, desc_bank, rd_release;
+    wire [15:0]               desc_frame_id, desc_flags, desc_width, desc_height;
+    wire [RW-1:0]             desc_n_runs;
+    wire [XW+YW:0]            desc_m00;
+    wire [2*XW+YW:0]          desc_m10;
+    wire [XW+2*YW:0]          desc_m01;
+    wire [3*XW+YW:0]          desc_m20;
+    wire [2*XW+2*YW:0]        desc_m11;
+    wire [XW+3*YW:0]          desc_m02;
+    wire [4*XW+YW:0]          desc_m30;
+    wire [3*XW+2*YW:0]        desc_m21;
+    wire [2*XW+3*YW:0]        desc_m12;
+    wire [XW+4*YW:0]          desc_m03;
+    wire [XW-1:0]             desc_xmin, desc_xmax;
+    wire [YW-1:0]             desc_ymin, desc_ymax;
+    wire [23:0]               desc_alpha, desc_ref_angle;
+    wire [7:0]                desc_iter_limit;
+    wire [16:0]               desc_eq_thr, desc_cs_thr, desc_iso_thr;
+    wire [31:0]               desc_min_area;
+    wire [YW-1:0]             rd_row_a, rd_row_b;
+    wire [RW-1:0]             rowend_a, rowend_b, rd_run_a, rd_run_b;
+    wire [2*XW-1:0]           run_a, run_b;
+
+    lirs_stream #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) stream (
+        .clk(clk), .rst(rst),
+        .s_axis_video_tdata(s_axis_video_tdata), .s_axis_video_tvalid(s_axis_video_tvalid),
+        .s_axis_video_tready(s_axis_video_tready), .s_axis_video_tuser(s_axis_video_tuser),
+        .s_axis_video_tlast(s_axis_video_tlast),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
+        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
+        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
+        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
+        .desc_height(desc_height), .desc_n_runs(desc_n_runs),
+        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
+        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
+        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
+        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
+        .desc_ref_angle(desc_ref_angle),
+        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
+        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
+        .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
+
+    post_engine #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) post (
+        .clk(clk), .rst(rst),
+        .desc_valid(desc_valid), .desc_ready(desc_ready),
+        .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
+        .desc_height(desc_height), .desc_n_runs(desc_n_runs),
+        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
+        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
+        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
+        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
+        .desc_ref_angle(desc_ref_angle),
+        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
+        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
+        .rd_release(rd_release),
+        .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
+        .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));
+
+    // desc_bank selects the table bank inside lirs_stream; the top needs it only to keep it driven
+    wire unused = desc_bank;
+endmodule
+`default_nettype wire

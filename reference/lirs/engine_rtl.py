@@ -52,7 +52,8 @@ def runner(params=None):
     except OSError as exc:
         raise LirsError(f"cannot run Verilator: {exc.strerror}") from None
     if done.returncode:
-        raise LirsError("verilating the core failed: " + (done.stderr.strip().splitlines() or ["?"])[0])
+        lines = done.stderr.strip().splitlines() or ["?"]
+        raise LirsError("verilating the core failed: " + next((ln for ln in lines if "rror" in ln), lines[-1]))
     return exe
 
 

@@ -1,0 +1,167 @@
+`default_nettype none
+// line_table (SPEC 3.4): run extraction into a double-buffered table, and the bank allocator.
+//
+// Each bank holds a run table (MAX_RUNS x {xb, xa}) and a rowend table (MAX_H x runs stored in
+// lines 0..y), each as two simple dual-port RAM copies so that read ports A and B are independent.
+// Separate RAMs per bank take the two writes of a SOF beat that cuts the open line of the previous
+// frame (other bank) and opens a one-pixel line of its own.
+//
+// Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (two
+// cycles after the close event, when the last writes of moment_acc and of this table are done)
+// -> held by the post-frame stage (desc accepted) -> free (rd_release). Descriptors are issued in
+// frame order. The read ports address the bank of the descriptor accepted most recently (also in
+// the cycle of the accept); their data follows one cycle after the address.
+module line_table #(
+    parameter MAX_W    = 2048,
+    parameter MAX_H    = 2048,
+    parameter MAX_RUNS = 4096
+) (
+    input  wire                          clk,
+    input  wire                          rst,
+    input  wire                          ev_sof,
+    input  wire                          ev_bank,
+    input  wire                          ev_pix,
+    input  wire                          ev_part,
+    input  wire [$clog2(MAX_W)-1:0]      ev_x,
+    input  wire [$clog2(MAX_H)-1:0]      ev_y,
+    input  wire                          ev_eol,
+    input  wire                          ev_cut,
+    input  wire [$clog2(MAX_H)-1:0]      ev_cut_y,
+    input  wire                          alloc,        // a frame takes next_bank
+    output reg                           next_bank,
+    output wire                          next_free,
+    input  wire [1:0]                    ev_close,     // per bank: its frame closed with this event
+    output wire                          desc_valid,
+    input  wire                          desc_ready,
+    output reg                           desc_bank,
+    output wire [$clog2(MAX_RUNS+1)-1:0] desc_n_runs,
+    output wire                          desc_full,
+    input  wire [$clog2(MAX_H)-1:0]      rd_row_a,
+    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_a,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
+    output wire [2*$clog2(MAX_W)-1:0]    run_a,
+    input  wire [$clog2(MAX_H)-1:0]      rd_row_b,
+    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_b,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
+    output wire [2*$clog2(MAX_W)-1:0]    run_b,
+    input  wire                          rd_release    // the post-frame stage is done with its bank
+);
+    localparam XW = $clog2(MAX_W);
+    localparam RW = $clog2(MAX_RUNS + 1);
+    localparam AW = $clog2(MAX_RUNS);                     // run-table address
+    localparam [RW-1:0] LAST = MAX_RUNS[RW-1:0] - 1'b1;  // index of the last run that fits
+
+    // Run extraction over the accepted pixels of the open line: [xa, xb] is the open run.
+    reg          in_run;
+    reg [XW-1:0] xa, xb;
+    wire         was_run  = in_run & ~ev_sof;             // a SOF starts a new line
+    wire         run_open = ev_pix ? ev_part : was_run;   // after the beat
+    wire [XW-1:0] xa_n    = (ev_part & ~was_run) ? ev_x : xa;
+    wire [XW-1:0] xb_n    = ev_part ? ev_x : xb;
+    // the beat ends the open run (a background pixel, or the line end); the cut ends the old one
+    wire         wr_cur   = (ev_pix & ~ev_part & was_run) | (ev_eol & run_open);
+    wire         wr_cut   = ev_cut & in_run;
+    always @(posedge clk) begin
+        if (rst)
+            in_run <= 1'b0;
+        else if (ev_pix | ev_eol)
+            in_run <= run_open & ~ev_eol;
+        xa <= xa_n;
+        xb <= xb_n;
+    end
+
+    // Bank manager.
+    reg [1:0] busy, ready, closed;
+    reg       post_bank;                                  // bank of the last accepted descriptor
+    wire      accept = desc_valid & desc_ready;
+    wire [1:0] released = {rd_release & post_bank, rd_release & ~post_bank};
+    assign next_free  = ~busy[next_bank];
+    assign desc_valid = ready[desc_bank];
+    always @(posedge clk) begin
+        if (rst) begin
+            busy      <= 2'b00;
+            ready     <= 2'b00;
+            closed    <= 2'b00;
+            next_bank <= 1'b0;
+            desc_bank <= 1'b0;
+            post_bank <= 1'b0;
+        end else begin
+            busy   <= (busy | ({1'b0, alloc} << next_bank)) & ~released;
+            closed <= ev_close;                           // the frame's last writes are in stage 2
+            ready  <= (ready | closed) & ~({1'b0, accept} << desc_bank);
+            if (alloc) next_bank <= ~next_bank;
+            if (accept) begin
+                desc_bank <= ~desc_bank;
+                post_bank <= desc_bank;
+            end
+        end
+    end
+
+    // Per bank: stage 1 registers the run to store and the line end (the beat's line is in bank
+    // ev_bank, the cut line in the other one); stage 2 counts and writes. A bank's counter is
+    // cleared when the post-frame stage releases it.
+    wire [1:0] cur = {ev_bank, ~ev_bank};
+    genvar k;
+    generate
+        for (k = 0; k < 2; k = k + 1) begin : bk
+            reg             wr, le;
+            reg [2*XW-1:0]  run;
+            reg [$clog2(MAX_H)-1:0] row;
+            always @(posedge clk) begin
+                if (rst) begin
+                    wr <= 1'b0;
+                    le <= 1'b0;
+                end else begin
+                    wr <= cur[k] ? wr_cur : wr_cut;
+                    le <= cur[k] ? ev_eol : ev_cut;
+                end
+                run <= cur[k] ? {xb_n, xa_n} : {xb, xa};
+                row <= cur[k] ? ev_y : ev_cut_y;
+            end
+
+            reg  [RW-1:0] n_runs, n_next;                 // n_next = n_runs + 1
+            reg           room, full;
+            wire          store = wr & room;
+            wire [RW-1:0] after = store ? n_next : n_runs;
+            always @(posedge clk) begin
+                if (rst || released[k]) begin
+                    n_runs <= {RW{1'b0}};
+                    n_next <= {{(RW - 1){1'b0}}, 1'b1};
+                    room   <= 1'b1;
+                    full   <= 1'b0;
+                end else begin
+                    n_runs <= after;
+                    if (store) n_next <= n_next + 1'b1;
+                    room   <= room & ~(store & (n_runs == LAST));
+                    full   <= full | (wr & ~room);
+                end
+            end
+
+            wire [2*XW-1:0] q_run_a, q_run_b;
+            wire [RW-1:0]   q_row_a, q_row_b;
+            sdp_ram #(.DEPTH(MAX_RUNS), .DW(2 * XW)) run_ram_a (
+                .clk(clk), .we(store), .waddr(n_runs[AW-1:0]), .wdata(run),
+                .raddr(rd_run_a[AW-1:0]), .rdata(q_run_a));
+            sdp_ram #(.DEPTH(MAX_RUNS), .DW(2 * XW)) run_ram_b (
+                .clk(clk), .we(store), .waddr(n_runs[AW-1:0]), .wdata(run),
+                .raddr(rd_run_b[AW-1:0]), .rdata(q_run_b));
+            sdp_ram #(.DEPTH(MAX_H), .DW(RW)) row_ram_a (
+                .clk(clk), .we(le), .waddr(row), .wdata(after),
+                .raddr(rd_row_a), .rdata(q_row_a));
+            sdp_ram #(.DEPTH(MAX_H), .DW(RW)) row_ram_b (
+                .clk(clk), .we(le), .waddr(row), .wdata(after),
+                .raddr(rd_row_b), .rdata(q_row_b));
+        end
+        if (RW > AW) begin : idx_msb
+            wire unused = &{1'b0, rd_run_a[RW-1], rd_run_b[RW-1]};   // run indices are < MAX_RUNS
+        end
+    endgenerate
+
+    assign run_a       = post_bank ? bk[1].q_run_a : bk[0].q_run_a;
+    assign run_b       = post_bank ? bk[1].q_run_b : bk[0].q_run_b;
+    assign rowend_a    = post_bank ? bk[1].q_row_a : bk[0].q_row_a;
+    assign rowend_b    = post_bank ? bk[1].q_row_b : bk[0].q_row_b;
+    assign desc_n_runs = desc_bank ? bk[1].n_runs : bk[0].n_runs;
+    assign desc_full   = desc_bank ? bk[1].full : bk[0].full;
+endmodule
+`default_nettype wire

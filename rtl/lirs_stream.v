@@ -1,0 +1,136 @@
+`default_nettype none
+`include "lirs_layout.vh"
+// The streaming stage (SPEC 3): frame_ctrl (with binarize) -> moment_acc and line_table.
+// Hands each closed frame to the post-frame stage as a descriptor (valid/ready, held stable while
+// not accepted) and serves the descriptor's bank of the line table on read ports A and B.
+module lirs_stream #(
+    parameter MAX_W    = 2048,
+    parameter MAX_H    = 2048,
+    parameter MAX_RUNS = 4096
+) (
+    input  wire                          clk,
+    input  wire                          rst,
+    input  wire [7:0]                    s_axis_video_tdata,
+    input  wire                          s_axis_video_tvalid,
+    output wire                          s_axis_video_tready,
+    input  wire                          s_axis_video_tuser,
+    input  wire                          s_axis_video_tlast,
+    input  wire [0:0]                    cfg_ctrl,
+    input  wire [7:0]                    cfg_threshold,
+    input  wire [15:0]                   cfg_frame_h,
+    input  wire [23:0]                   cfg_alpha,
+    input  wire [7:0]                    cfg_iter_limit,
+    input  wire [16:0]                   cfg_eq_thr,
+    input  wire [16:0]                   cfg_cs_thr,
+    input  wire [16:0]                   cfg_iso_thr,
+    input  wire [31:0]                   cfg_min_area,
+    input  wire [23:0]                   cfg_ref_angle,
+    output wire                          desc_valid,
+    input  wire                          desc_ready,
+    output wire                          desc_bank,
+    output wire [15:0]                   desc_frame_id,
+    output wire [15:0]                   desc_flags,
+    output wire [15:0]                   desc_width,
+    output wire [15:0]                   desc_height,
+    output wire [$clog2(MAX_RUNS+1)-1:0] desc_n_runs,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H):0]     desc_m00,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H):0]   desc_m10,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*2:0]   desc_m01,
+    output wire [$clog2(MAX_W)*3+$clog2(MAX_H):0]   desc_m20,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*2:0] desc_m11,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*3:0]   desc_m02,
+    output wire [$clog2(MAX_W)*4+$clog2(MAX_H):0]   desc_m30,
+    output wire [$clog2(MAX_W)*3+$clog2(MAX_H)*2:0] desc_m21,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*3:0] desc_m12,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*4:0]   desc_m03,
+    output wire [$clog2(MAX_W)-1:0]      desc_xmin,
+    output wire [$clog2(MAX_W)-1:0]      desc_xmax,
+    output wire [$clog2(MAX_H)-1:0]      desc_ymin,
+    output wire [$clog2(MAX_H)-1:0]      desc_ymax,
+    output wire [23:0]                   desc_alpha,
+    output wire [7:0]                    desc_iter_limit,
+    output wire [16:0]                   desc_eq_thr,
+    output wire [16:0]                   desc_cs_thr,
+    output wire [16:0]                   desc_iso_thr,
+    output wire [31:0]                   desc_min_area,
+    output wire [23:0]                   desc_ref_angle,
+    input  wire [$clog2(MAX_H)-1:0]      rd_row_a,
+    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_a,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
+    output wire [2*$clog2(MAX_W)-1:0]    run_a,
+    input  wire [$clog2(MAX_H)-1:0]      rd_row_b,
+    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_b,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
+    output wire [2*$clog2(MAX_W)-1:0]    run_b,
+    input  wire                          rd_release,
+    output wire                          in_frame,
+    output wire [31:0]                   dropped
+);
+    localparam XW = $clog2(MAX_W);
+    localparam YW = $clog2(MAX_H);
+
+    // Parameter ranges (SPEC 1): an out-of-range value fails elaboration.
+    generate
+        if (MAX_W < 16 || MAX_W > 4096) begin : bad_MAX_W
+            invalid_parameter_MAX_W u();
+        end
+        if (MAX_H < 16 || MAX_H > 4096) begin : bad_MAX_H
+            invalid_parameter_MAX_H u();
+        end
+        if (MAX_RUNS < 2 || MAX_RUNS > 65535) begin : bad_MAX_RUNS
+            invalid_parameter_MAX_RUNS u();
+        end
+    endgenerate
+
+    wire          next_bank, next_free, alloc;
+    wire          ev_sof, ev_bank, ev_pix, ev_part, ev_eol, ev_cut;
+    wire [XW-1:0] ev_x;
+    wire [YW-1:0] ev_y, ev_cut_y;
+    wire [1:0]    ev_close;
+    wire [15:0]   fc_flags;
+    wire          full;
+
+    frame_ctrl #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_frame_ctrl (
+        .clk(clk), .rst(rst),
+        .s_axis_video_tdata(s_axis_video_tdata), .s_axis_video_tvalid(s_axis_video_tvalid),
+        .s_axis_video_tready(s_axis_video_tready), .s_axis_video_tuser(s_axis_video_tuser),
+        .s_axis_video_tlast(s_axis_video_tlast),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h),
+        .cfg_alpha(cfg_alpha), .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr),
+        .cfg_cs_thr(cfg_cs_thr), .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area),
+        .cfg_ref_angle(cfg_ref_angle),
+        .next_bank(next_bank), .next_free(next_free), .alloc(alloc),
+        .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
+        .ev_y(ev_y), .ev_eol(ev_eol), .ev_cut(ev_cut), .ev_cut_y(ev_cut_y), .ev_close(ev_close),
+        .desc_sel(desc_bank), .desc_frame_id(desc_frame_id), .desc_flags(fc_flags),
+        .desc_width(desc_width), .desc_height(desc_height), .desc_alpha(desc_alpha),
+        .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr), .desc_cs_thr(desc_cs_thr),
+        .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area), .desc_ref_angle(desc_ref_angle),
+        .in_frame(in_frame), .dropped(dropped)
+    );
+
+    moment_acc #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_moment_acc (
+        .clk(clk), .rst(rst),
+        .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
+        .ev_y(ev_y), .ev_eol(ev_eol), .desc_sel(desc_bank),
+        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
+        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
+        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax)
+    );
+
+    line_table #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_line_table (
+        .clk(clk), .rst(rst),
+        .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
+        .ev_y(ev_y), .ev_eol(ev_eol), .ev_cut(ev_cut), .ev_cut_y(ev_cut_y),
+        .ev_close(ev_close), .alloc(alloc), .next_bank(next_bank), .next_free(next_free),
+        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .desc_n_runs(desc_n_runs), .desc_full(full),
+        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
+        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
+        .rd_release(rd_release)
+    );
+
+    assign desc_flags = fc_flags | ({15'd0, full} << `LIRS_FLAG_TABLE_FULL);
+endmodule
+`default_nettype wire

@@ -1,0 +1,202 @@
+`default_nettype none
+// moment_acc (SPEC 3.3): the ten raw moments m_pq = sum x^p y^q over the part pixels, p + q <= 3,
+// and the bounding box, one set per line-table bank.
+//
+// Multiplier-free: every term x^p y^q of the current pixel comes from finite differences, stepped
+// in x from pixel to pixel (accepted pixels of a line are x = 0, 1, 2, ...) and in y from line to
+// line, and each part pixel adds its terms to the accumulators of its frame's bank. This equals the
+// row-sum form of SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain
+// of at most MW(p,q) bits, and makes a frame's moments final two cycles after its last pixel, so
+// a line end or a frame end costs nothing. A bank's accumulators are cleared by the SOF that
+// allocates it.
+module moment_acc #(
+    parameter MAX_W = 2048,
+    parameter MAX_H = 2048
+) (
+    input  wire                     clk,
+    input  wire                     rst,
+    input  wire                     ev_sof,
+    input  wire                     ev_bank,
+    input  wire                     ev_pix,
+    input  wire                     ev_part,
+    input  wire [$clog2(MAX_W)-1:0] ev_x,
+    input  wire [$clog2(MAX_H)-1:0] ev_y,
+    input  wire                     ev_eol,
+    input  wire                     desc_sel,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H):0]     desc_m00,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H):0]   desc_m10,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*2:0]   desc_m01,
+    output wire [$clog2(MAX_W)*3+$clog2(MAX_H):0]   desc_m20,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*2:0] desc_m11,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*3:0]   desc_m02,
+    output wire [$clog2(MAX_W)*4+$clog2(MAX_H):0]   desc_m30,
+    output wire [$clog2(MAX_W)*3+$clog2(MAX_H)*2:0] desc_m21,
+    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*3:0] desc_m12,
+    output wire [$clog2(MAX_W)+$clog2(MAX_H)*4:0]   desc_m03,
+    output wire [$clog2(MAX_W)-1:0] desc_xmin,
+    output wire [$clog2(MAX_W)-1:0] desc_xmax,
+    output wire [$clog2(MAX_H)-1:0] desc_ymin,
+    output wire [$clog2(MAX_H)-1:0] desc_ymax
+);
+    localparam XW = $clog2(MAX_W);
+    localparam YW = $clog2(MAX_H);
+    localparam MW00 = XW + YW + 1, MW10 = 2 * XW + YW + 1, MW20 = 3 * XW + YW + 1, MW30 = 4 * XW + YW + 1;
+    localparam MW01 = XW + 2 * YW + 1, MW11 = 2 * XW + 2 * YW + 1, MW21 = 3 * XW + 2 * YW + 1;
+    localparam MW02 = XW + 3 * YW + 1, MW12 = 2 * XW + 3 * YW + 1, MW03 = XW + 4 * YW + 1;
+
+    // Terms of the current line: y^2 += 2y+1, 2y+1 += 2; y^3 += 3y^2+3y+1, 3y^2+3y+1 += 6y+6,
+    // 6y+6 += 6, stepped at each line end. Terms of the current pixel: x^2 and x^3 in the same way,
+    // xy += y, x^2 y += (2x+1) y, (2x+1) y += 2y, x y^2 += y^2, stepped at each accepted pixel; a
+    // line end loads the next line's first pixel (x = 0). A SOF pixel's own terms are not used (it
+    // is pixel (0, 0): it only counts in m00); the SOF loads the next pixel, (1, 0) or (0, 1).
+    reg [2*YW-1:0]    y2;
+    reg [YW:0]        dy2;
+    reg [3*YW-1:0]    y3;
+    reg [2*YW+1:0]    dy3;
+    reg [YW+2:0]      ddy3;
+    reg [2*XW-1:0]    x2;
+    reg [XW:0]        dx2;
+    reg [3*XW-1:0]    x3;
+    reg [2*XW+1:0]    dx3;
+    reg [XW+2:0]      ddx3;
+    reg [XW+YW-1:0]   xy;
+    reg [2*XW+YW-1:0] x2y;
+    reg [XW+YW:0]     dx2y;
+    reg [XW+2*YW-1:0] xy2;
+    always @(posedge clk) begin
+        if (ev_eol & ev_sof) begin                // line 0 was one pixel: next is (0, 1)
+            y2 <= 1; dy2 <= 3; y3 <= 1; dy3 <= 7; ddy3 <= 12;
+        end else if (ev_eol) begin
+            y2   <= y2 + {{(YW - 1){1'b0}}, dy2};
+            dy2  <= dy2 + {{(YW - 1){1'b0}}, 2'd2};
+            y3   <= y3 + {{(YW - 2){1'b0}}, dy3};
+            dy3  <= dy3 + {{(YW - 1){1'b0}}, ddy3};
+            ddy3 <= ddy3 + {{YW{1'b0}}, 3'd6};
+        end else if (ev_sof) begin
+            y2 <= 0; dy2 <= 1; y3 <= 0; dy3 <= 1; ddy3 <= 6;
+        end
+
+        if (ev_eol) begin
+            x2 <= 0; dx2 <= 1; x3 <= 0; dx3 <= 1; ddx3 <= 6;
+            xy <= 0; x2y <= 0; xy2 <= 0;
+            dx2y <= {{(XW + 1){1'b0}}, ev_y} + 1'b1;
+        end else if (ev_sof) begin
+            x2 <= 1; dx2 <= 3; x3 <= 1; dx3 <= 7; ddx3 <= 12;
+            xy <= 0; x2y <= 0; dx2y <= 0; xy2 <= 0;
+        end else if (ev_pix) begin
+            x2   <= x2 + {{(XW - 1){1'b0}}, dx2};
+            dx2  <= dx2 + {{(XW - 1){1'b0}}, 2'd2};
+            x3   <= x3 + {{(XW - 2){1'b0}}, dx3};
+            dx3  <= dx3 + {{(XW - 1){1'b0}}, ddx3};
+            ddx3 <= ddx3 + {{XW{1'b0}}, 3'd6};
+            xy   <= xy + {{XW{1'b0}}, ev_y};
+            x2y  <= x2y + {{(XW - 1){1'b0}}, dx2y};
+            dx2y <= dx2y + {{XW{1'b0}}, ev_y, 1'b0};
+            xy2  <= xy2 + {{XW{1'b0}}, y2};
+        end
+    end
+
+    // Stage 1 registers the pixel's terms and its bank; stage 2 adds them to the bank's accumulators
+    // and bounding box. Each term fits its moment's width.
+    reg [1:0]          t_clr, t_hit;
+    reg                t_part;
+    reg [XW-1:0]       t_x;
+    reg [YW-1:0]       t_y;
+    reg [2*XW-1:0]     t_x2;
+    reg [3*XW-1:0]     t_x3;
+    reg [XW+YW-1:0]    t_xy;
+    reg [2*XW+YW-1:0]  t_x2y;
+    reg [2*YW-1:0]     t_y2;
+    reg [XW+2*YW-1:0]  t_xy2;
+    reg [3*YW-1:0]     t_y3;
+    always @(posedge clk) begin
+        if (rst) begin
+            t_clr <= 2'b00;
+            t_hit <= 2'b00;
+        end else begin
+            t_clr <= {ev_sof & ev_bank, ev_sof & ~ev_bank};
+            t_hit <= {ev_part & ev_bank, ev_part & ~ev_bank};
+        end
+        t_part <= ev_part;
+        t_x    <= ev_x;
+        t_y    <= ev_y;
+        t_x2   <= x2;
+        t_x3   <= x3;
+        t_xy   <= xy;
+        t_x2y  <= x2y;
+        t_y2   <= y2;
+        t_xy2  <= xy2;
+        t_y3   <= y3;
+    end
+
+    genvar k;
+    generate
+        for (k = 0; k < 2; k = k + 1) begin : bk
+            reg [MW00-1:0] m00;
+            reg [MW10-1:0] m10;
+            reg [MW20-1:0] m20;
+            reg [MW30-1:0] m30;
+            reg [MW01-1:0] m01;
+            reg [MW11-1:0] m11;
+            reg [MW21-1:0] m21;
+            reg [MW02-1:0] m02;
+            reg [MW12-1:0] m12;
+            reg [MW03-1:0] m03;
+            always @(posedge clk) begin
+                // a SOF is pixel (0, 0), whose only nonzero term is x^0 y^0 = 1
+                if (t_clr[k]) begin
+                    m00 <= {{(MW00 - 1){1'b0}}, t_part};
+                    m10 <= 0; m20 <= 0; m30 <= 0;
+                    m01 <= 0; m11 <= 0; m21 <= 0;
+                    m02 <= 0; m12 <= 0;
+                    m03 <= 0;
+                end else if (t_hit[k]) begin
+                    m00 <= m00 + 1'b1;
+                    m10 <= m10 + {{(MW10 - XW){1'b0}}, t_x};
+                    m20 <= m20 + {{(MW20 - 2 * XW){1'b0}}, t_x2};
+                    m30 <= m30 + {{(MW30 - 3 * XW){1'b0}}, t_x3};
+                    m01 <= m01 + {{(MW01 - YW){1'b0}}, t_y};
+                    m11 <= m11 + {{(MW11 - XW - YW){1'b0}}, t_xy};
+                    m21 <= m21 + {{(MW21 - 2 * XW - YW){1'b0}}, t_x2y};
+                    m02 <= m02 + {{(MW02 - 2 * YW){1'b0}}, t_y2};
+                    m12 <= m12 + {{(MW12 - XW - 2 * YW){1'b0}}, t_xy2};
+                    m03 <= m03 + {{(MW03 - 3 * YW){1'b0}}, t_y3};
+                end
+            end
+
+            // Rows arrive in order: ymin is the first part pixel's row, ymax the last one's.
+            reg          any;
+            reg [XW-1:0] xmin, xmax;
+            reg [YW-1:0] ymin, ymax;
+            wire         first = ~any | t_clr[k];
+            always @(posedge clk) begin
+                if (t_hit[k]) begin
+                    any <= 1'b1;
+                    if (first || t_x < xmin) xmin <= t_x;
+                    if (first || t_x > xmax) xmax <= t_x;
+                    if (first) ymin <= t_y;
+                    ymax <= t_y;
+                end else if (t_clr[k]) begin
+                    any <= 1'b0;
+                end
+            end
+        end
+    endgenerate
+
+    assign desc_m00  = desc_sel ? bk[1].m00 : bk[0].m00;
+    assign desc_m10  = desc_sel ? bk[1].m10 : bk[0].m10;
+    assign desc_m01  = desc_sel ? bk[1].m01 : bk[0].m01;
+    assign desc_m20  = desc_sel ? bk[1].m20 : bk[0].m20;
+    assign desc_m11  = desc_sel ? bk[1].m11 : bk[0].m11;
+    assign desc_m02  = desc_sel ? bk[1].m02 : bk[0].m02;
+    assign desc_m30  = desc_sel ? bk[1].m30 : bk[0].m30;
+    assign desc_m21  = desc_sel ? bk[1].m21 : bk[0].m21;
+    assign desc_m12  = desc_sel ? bk[1].m12 : bk[0].m12;
+    assign desc_m03  = desc_sel ? bk[1].m03 : bk[0].m03;
+    wire   sel_any   = desc_sel ? bk[1].any : bk[0].any;
+    assign desc_xmin = sel_any ? (desc_sel ? bk[1].xmin : bk[0].xmin) : {XW{1'b0}};
+    assign desc_xmax = sel_any ? (desc_sel ? bk[1].xmax : bk[0].xmax) : {XW{1'b0}};
+    assign desc_ymin = sel_any ? (desc_sel ? bk[1].ymin : bk[0].ymin) : {YW{1'b0}};
+    assign desc_ymax = sel_any ? (desc_sel ? bk[1].ymax : bk[0].ymax) : {YW{1'b0}};
+endmodule
+`default_nettype wire

@@ -1,0 +1,492 @@
+"""Testbench parts shared by the streaming-stage tests (frame_ctrl, moment_acc, line_table, lirs_stream).
+
+Everything expected comes from the golden model (lirs.fixed.stream.FrameCtrl / FrameData); this module
+only makes stimulus, drives ports and turns FrameData into the values the hardware must hand over.
+Each test seeds its own generator and logs the seed: LIRS_SEED=<seed> replays it.
+"""
+
+import os
+
+import numpy as np
+from cocotb.clock import Clock
+from cocotb.triggers import FallingEdge, RisingEdge
+
+import simlib
+from lirs.fixed.layout import FLAGS
+from lirs.fixed.params import Params
+from lirs.fixed.stream import FrameCtrl
+
+POST_REGS = ("ALPHA", "ITER_LIMIT", "EQ_THR", "CS_THR", "ISO_THR", "MIN_AREA", "REF_ANGLE")
+REG_WIDTHS = {"CTRL": 1, "THRESHOLD": 8, "FRAME_H": 16, "ALPHA": 24, "ITER_LIMIT": 8, "EQ_THR": 17,
+              "CS_THR": 17, "ISO_THR": 17, "MIN_AREA": 32, "REF_ANGLE": 24}
+
+
+def params():
+    """The parameters the DUT was built with (simlib passes them as PARAM_<name>)."""
+    names = ("MAX_W", "MAX_H", "MAX_RUNS")
+    return Params(**{k: int(os.environ[f"PARAM_{k}"]) for k in names if f"PARAM_{k}" in os.environ})
+
+
+def scale():
+    """Work multiplier: 1 for quick (make test), 8 for full (make sim)."""
+    return 1 if simlib.level() == "quick" else 8
+
+
+TIMEOUT_MS = 5 * scale()             # simulated time per test; a hang fails instead of blocking
+
+
+def make_rng(dut, name):
+    seed = int(os.environ.get("LIRS_SEED") or np.random.SeedSequence().entropy % (1 << 32))
+    dut._log.info(f"{name}: seed {seed} (replay with LIRS_SEED={seed})")
+    return np.random.default_rng(seed)
+
+
+async def start_clock(dut, reset_cycles=3):
+    Clock(dut.clk, 10, unit="ns").start()
+    await reset(dut, reset_cycles)
+
+
+async def reset(dut, cycles=3):
+    dut.rst.value = 1
+    for _ in range(cycles):
+        await RisingEdge(dut.clk)
+    dut.rst.value = 0
+
+
+async def cycles(dut, n):
+    for _ in range(n):
+        await RisingEdge(dut.clk)
+
+
+# ---------------------------------------------------------------------------------------------
+# Stimulus
+
+def picture(rng, h, w, thr, pol):
+    """A binary-ish frame: a shape, noise, stripes, empty or full, grey values close to THRESHOLD."""
+    kind = rng.choice(["blob", "blob", "noise", "stripes", "empty", "full"])
+    yy, xx = np.mgrid[:h, :w]
+    if kind == "blob":
+        cy, cx = rng.uniform(-0.2, 1.2, 2) * (h, w)
+        ry, rx = rng.uniform(0.1, 0.8, 2) * (h, w) + 0.5
+        t = rng.uniform(0, np.pi)
+        u = ((xx - cx) * np.cos(t) + (yy - cy) * np.sin(t)) / rx
+        v = ((yy - cy) * np.cos(t) - (xx - cx) * np.sin(t)) / ry
+        mask = (u * u + v * v <= 1) ^ (rng.random((h, w)) < 0.03)
+    elif kind == "noise":
+        mask = rng.random((h, w)) < rng.uniform(0.1, 0.9)
+    elif kind == "stripes":
+        mask = (xx % rng.integers(2, 5)) == 0
+    else:
+        mask = np.full((h, w), kind == "full")
+    return grey(rng, mask ^ bool(pol), thr)
+
+
+def grey(rng, bright, thr):
+    """Grey values: >= thr where bright, < thr elsewhere, mostly within a few levels of thr."""
+    step = rng.geometric(0.3, bright.shape) - 1
+    hi = np.minimum(255, thr + step)
+    lo = np.maximum(0, thr - 1 - step) if thr > 0 else hi
+    return np.where(bright, hi, lo).astype(np.uint8)
+
+
+def frame_beats(lines, cut=False):
+    """Beats (data, user, last) of one frame: SOF on the first beat, EOL ending each line except a
+    cut last line."""
+    data = np.concatenate(lines).astype(np.uint8)
+    user = np.zeros(len(data), bool)
+    user[0] = True
+    last = np.zeros(len(data), bool)
+    last[np.cumsum([len(line) for line in lines]) - 1] = True
+    if cut:
+        last[-1] = False
+    return data, user, last
+
+
+def junk(rng, n):
+    """Beats without SOF (dropped outside a frame)."""
+    return (rng.integers(0, 256, n).astype(np.uint8), np.zeros(n, bool), rng.random(n) < 0.2)
+
+
+def random_regs(rng, frame_h):
+    regs = {name: int(rng.integers(0, 1 << REG_WIDTHS[name])) for name in POST_REGS}
+    thr = int(rng.choice([0, 1, 254, 255, int(rng.integers(0, 256))], p=[0.05, 0.05, 0.05, 0.05, 0.8]))
+    regs.update(CTRL=int(rng.integers(0, 2)), THRESHOLD=thr, FRAME_H=frame_h)
+    return regs
+
+
+FAULTS = ("short", "long", "cut", "truncated", "extra", "junk", "wide", "tall", "runs", "reset", "split")
+
+
+def fault_plan(rng, n_frames, faults=FAULTS, rate=0.5):
+    """A random fault (or None) per frame."""
+    return [str(rng.choice(faults)) if rng.random() < rate else None for _ in range(n_frames)]
+
+
+def video_scenario(rng, p, plan, small=(40, 24)):
+    """Segments ('regs', dict) | ('beats', data, user, last) | ('reset',): one frame of random size
+    (at most `small` unless the fault needs more) and content per entry of plan, a fault or None:
+      short/long   a later line shorter/longer than line 0 (bad_line; long beyond MAX_W: oversize)
+      cut          the last line is cut by the next SOF (bad_line; also 30 % of short/long/wide/tall)
+      truncated    FRAME_H beyond the frame's lines: the next SOF closes it (truncated)
+      extra        FRAME_H below the frame's lines: the rest is dropped (no_sof on the next frame)
+      junk         beats without SOF before the frame (no_sof)
+      wide/tall    wider than MAX_W / taller than MAX_H (oversize)
+      runs         more runs than MAX_RUNS (table_full)
+      reset        reset after a random part of the frame (the frame never closes)
+      split        registers rewritten in the middle of the frame (they only apply to the next one)
+    The scenario ends with a lone SOF beat, which closes the last frame when FRAME_H = 0."""
+    segs = []
+    sw, sh = min(p.MAX_W, small[0]), min(p.MAX_H, small[1])
+    if rng.random() < 0.3:
+        segs.append(("beats",) + junk(rng, int(rng.integers(1, 6))))
+    for fault in plan:
+        w = int(rng.choice([1, 2, rng.integers(1, sw + 1), rng.integers(1, sw + 1)]))
+        h = int(rng.choice([1, 2, rng.integers(1, sh + 1), rng.integers(1, sh + 1)]))
+        if fault == "wide":
+            w, h = p.MAX_W + int(rng.integers(1, 4)), min(h, 3)
+        elif fault == "tall":
+            w, h = min(w, 3), p.MAX_H + int(rng.integers(1, 4))
+        elif fault == "runs":
+            w = min(p.MAX_W, 2 * int(np.sqrt(p.MAX_RUNS)) + 2)
+            h = min(p.MAX_H + 1, p.MAX_RUNS // ((w + 1) // 2) + 2)
+        elif fault in ("short", "long", "extra"):
+            h = max(h, 2)
+        regs = random_regs(rng, int(rng.choice([0, h])))
+        if fault == "runs":
+            regs["THRESHOLD"] = max(1, regs["THRESHOLD"])      # stripes need grey values below it
+        if fault == "truncated":
+            regs["FRAME_H"] = h + int(rng.integers(1, 3))
+        elif fault == "extra":
+            regs["FRAME_H"] = int(rng.integers(1, h))
+        pic = picture(rng, h, w, regs["THRESHOLD"], regs["CTRL"])
+        if fault == "runs":
+            stripes = np.broadcast_to(np.arange(w) % 2 == 0, (h, w))
+            pic = grey(rng, stripes ^ bool(regs["CTRL"]), regs["THRESHOLD"])
+        lines = list(pic)
+        if fault == "short" and w > 1:
+            y = int(rng.integers(1, h))
+            lines[y] = lines[y][:int(rng.integers(1, w))]
+        elif fault == "long":
+            y = int(rng.integers(1, h))
+            lines[y] = np.concatenate([lines[y], rng.integers(0, 256, int(rng.integers(1, 4)), np.uint8)])
+        cut = fault == "cut" or (fault in ("short", "long", "wide", "tall") and rng.random() < 0.3)
+        if cut:
+            lines[-1] = lines[-1][:int(rng.integers(1, w + 1))]
+        if fault == "junk":
+            segs.append(("beats",) + junk(rng, int(rng.integers(1, 6))))
+        segs.append(("regs", regs))
+        data, user, last = frame_beats(lines, cut)
+        if fault in ("reset", "split"):
+            k = int(rng.integers(1, len(data) + 1))
+            segs.append(("beats", data[:k], user[:k], last[:k]))
+            if fault == "reset":
+                segs.append(("reset",))
+                segs.append(("beats",) + junk(rng, int(rng.integers(1, 4))))
+                continue
+            segs.append(("regs", random_regs(rng, int(rng.choice([0, h])))))
+            data, user, last = data[k:], user[k:], last[k:]
+        if len(data):
+            segs.append(("beats", data, user, last))
+    segs.append(("beats", np.zeros(1, np.uint8), np.ones(1, bool), np.zeros(1, bool)))
+    return segs
+
+
+# ---------------------------------------------------------------------------------------------
+# Golden model: what a FrameData obliges the streaming stage to hand over
+
+def expect(fd, p):
+    y, a, b = fd.runs
+    ty, ta, tb = fd.table(p.MAX_RUNS)
+    flags = set(fd.flags) | ({"table_full"} if len(y) > p.MAX_RUNS else set())
+    e = dict(frame_id=fd.frame_id, flags=sum(1 << FLAGS[f] for f in flags), width=fd.width,
+             height=fd.height, n_runs=len(ty), **fd.moments())
+    box = (int(a.min()), int(b.max()), int(y.min()), int(y.max())) if len(y) else (0, 0, 0, 0)
+    e.update(zip(("xmin", "xmax", "ymin", "ymax"), box))
+    e.update({name.lower(): fd.regs[name] for name in POST_REGS})
+    e["rowend"] = np.searchsorted(ty, np.arange(fd.height), side="right").tolist()
+    e["runs"] = list(zip(ta.tolist(), tb.tolist()))
+    e["all_runs"] = list(zip(y.tolist(), a.tolist(), b.tolist()))
+    return e
+
+
+def compare(got, want, what):
+    """Assert every key of got equals want; name the first mismatches."""
+    bad = [f"{k}: got {got[k]} want {want[k]}" for k in got if got[k] != want[k]]
+    assert not bad, f"{what}: " + "; ".join(bad[:6])
+
+
+class Model:
+    """The golden model fed with the same register writes, beats and resets as the DUT."""
+
+    def __init__(self, p):
+        self.p = p
+        self.ctrl = FrameCtrl(p)
+        self.frames = []             # expect() of every frame closed so far, in order
+
+    def write(self, regs):
+        for name, value in regs.items():
+            self.ctrl.write(name, value)
+
+    def feed(self, data, user, last):
+        self.frames += [expect(fd, self.p) for fd in self.ctrl.feed(data, user, last)]
+
+    def reset(self, regs):
+        """A reset abandons the open frame; the register file is driven separately, so it keeps regs."""
+        self.ctrl.reset()
+        self.write(regs)
+
+
+def drive_regs(dut, regs):
+    for name, value in regs.items():
+        getattr(dut, "cfg_" + name.lower()).value = value
+
+
+async def check_counters(dut, model):
+    """DROPPED and in_frame, once the last beat has gone through frame_ctrl's two stages."""
+    await cycles(dut, 3)
+    assert int(dut.dropped.value) == model.ctrl.dropped, "DROPPED"
+    assert int(dut.in_frame.value) == (model.ctrl.frame is not None), "in_frame"
+
+
+async def play(dut, segs, video, model, settle):
+    """Apply video_scenario segments to the DUT (cfg inputs, beats, reset) and to the model.
+    settle() runs before a reset: it waits until every frame closed so far has been handed over.
+    DROPPED and in_frame are compared after each segment of beats."""
+    regs = dict(model.ctrl.regs)
+    drive_regs(dut, regs)
+    for seg in segs:
+        if seg[0] == "regs":
+            regs.update(seg[1])
+            drive_regs(dut, seg[1])
+            model.write(seg[1])
+        elif seg[0] == "beats":
+            await video.send(*seg[1:])
+            model.feed(*seg[1:])
+            await check_counters(dut, model)
+        else:
+            await settle()
+            await reset(dut)
+            model.reset(regs)
+
+
+# ---------------------------------------------------------------------------------------------
+# Port drivers
+
+class Video:
+    """Drives s_axis_video beats with random idle cycles (handshake sampled at the rising edge, as
+    cocotbext-axi does; its AxiStreamSource cannot send a line without tlast, which cut lines need).
+    Counts SOF stalls and flags any stall of a beat that is not a SOF."""
+
+    def __init__(self, dut, rng, idle=0.0):
+        self.clk, self.rng, self.idle = dut.clk, rng, idle
+        self.tdata, self.tvalid, self.tuser, self.tlast, self.tready = (
+            getattr(dut, "s_axis_video_" + n) for n in ("tdata", "tvalid", "tuser", "tlast", "tready"))
+        self.tvalid.value = 0
+        self.sof_stalls = 0
+        self.bad_stalls = 0
+
+    async def send(self, data, user, last):
+        for d, u, t in zip(data.tolist(), user.tolist(), last.tolist()):
+            while self.idle and self.rng.random() < self.idle:
+                self.tvalid.value = 0
+                await RisingEdge(self.clk)
+            self.tdata.value, self.tuser.value, self.tlast.value, self.tvalid.value = d, u, t, 1
+            await RisingEdge(self.clk)
+            while not self.tready.value:
+                if u:
+                    self.sof_stalls += 1
+                else:
+                    self.bad_stalls += 1
+                await RisingEdge(self.clk)
+        self.tvalid.value = 0
+
+
+class PostSide:
+    """The post-frame stage's side of the descriptor and line-table ports: accepts descriptors under
+    random backpressure, checks they hold still while waiting, reads the whole bank through both read
+    ports (A forwards, B backwards), holds the bank a random time, then pulses rd_release. While it
+    offers desc_ready all read addresses are 0: what they return after an accept must already be the
+    new bank's entry 0. `rows(i, desc)` gives the number of rowend entries of the i-th descriptor."""
+
+    def __init__(self, dut, rng, fields, rows, ready=0.5, hold=8):
+        self.dut, self.rng, self.ready, self.hold, self.rows = dut, rng, ready, hold, rows
+        self.fields = {name: getattr(dut, "desc_" + name) for name in fields}
+        self.got = []                # (descriptor fields, rowend list, runs list)
+        dut.desc_ready.value = 0
+        dut.rd_release.value = 0
+        self.address(0)
+
+    async def run(self):
+        dut, clk = self.dut, self.dut.clk
+        waiting = None
+        while True:
+            take = self.rng.random() < self.ready
+            dut.desc_ready.value = take
+            self.address(0)
+            await RisingEdge(clk)
+            if not dut.desc_valid.value:
+                assert waiting is None, "desc_valid dropped before the descriptor was accepted"
+                continue
+            desc = {k: int(s.value) for k, s in self.fields.items()}
+            desc["bank"] = int(dut.desc_bank.value)
+            assert waiting is None or desc == waiting, f"descriptor changed while waiting: {waiting} -> {desc}"
+            if not take:
+                waiting = desc
+                continue
+            waiting = None
+            dut.desc_ready.value = 0
+            n_rows = self.rows(len(self.got), desc)
+            await RisingEdge(clk)
+            first = self.sample()
+            rowend, runs = await self.read_bank(n_rows, desc["n_runs"])
+            for port, (row, run) in first.items():
+                assert not n_rows or row == rowend[0], f"port {port}: rowend[0] read in the accept cycle"
+                assert not desc["n_runs"] or run == runs[0], f"port {port}: run 0 read in the accept cycle"
+            await cycles(dut, int(self.rng.integers(0, self.hold + 1)))
+            dut.rd_release.value = 1
+            await RisingEdge(clk)
+            dut.rd_release.value = 0
+            self.got.append((desc, rowend, runs))
+
+    def address(self, i):
+        """Row and run address i on both ports."""
+        for port in "ab":
+            getattr(self.dut, "rd_row_" + port).value = i
+            getattr(self.dut, "rd_run_" + port).value = i
+
+    def sample(self):
+        """(rowend, (xa, xb)) on each port."""
+        xw = params().XW
+        out = {}
+        for port in "ab":
+            v = int(getattr(self.dut, "run_" + port).value)
+            out[port] = (int(getattr(self.dut, "rowend_" + port).value), (v & ((1 << xw) - 1), v >> xw))
+        return out
+
+    async def read_bank(self, n_rows, n_runs):
+        """Read data follows its address by one cycle."""
+        n = max(n_rows, n_runs)
+        rowend = {"a": [None] * n_rows, "b": [None] * n_rows}
+        runs = {"a": [None] * n_runs, "b": [None] * n_runs}
+        prev = None
+        for s in range(n + 1):
+            if s < n:
+                addr = {"a": s, "b": n - 1 - s}
+                for port, i in addr.items():
+                    getattr(self.dut, "rd_row_" + port).value = i if i < n_rows else 0
+                    getattr(self.dut, "rd_run_" + port).value = i if i < n_runs else 0
+            await RisingEdge(self.dut.clk)
+            if prev is not None:
+                got = self.sample()
+                for port, i in prev.items():
+                    if i < n_rows:
+                        rowend[port][i] = got[port][0]
+                    if i < n_runs:
+                        runs[port][i] = got[port][1]
+            prev = addr if s < n else None
+        assert rowend["a"] == rowend["b"] and runs["a"] == runs["b"], "read ports A and B disagree"
+        return rowend["a"], runs["a"]
+
+
+def check_post(got, want, names):
+    """Compare what PostSide received with the model's frames, in order."""
+    assert len(got) == len(want), f"{len(got)} descriptors, model closed {len(want)} frames"
+    for i, ((desc, rowend, runs), e) in enumerate(zip(got, want)):
+        compare({k: desc[k] for k in names}, e, f"frame {i} descriptor")
+        assert rowend == e["rowend"], f"frame {i} rowend: got {rowend} want {e['rowend']}"
+        assert runs == e["runs"], f"frame {i} runs: got {runs} want {e['runs']}"
+
+
+# ---------------------------------------------------------------------------------------------
+# Events as frame_ctrl hands them to moment_acc and line_table
+
+EV_NAMES = ("sof", "bank", "pix", "part", "x", "y", "eol", "cut", "cut_y", "close")
+
+
+def event_frames(rng, p, n):
+    """Frames whose every pixel is accepted, as (lines of part bits, end): lines after line 0 are at
+    most as long as it; end 'eol' closes the frame at its FRAME_H-th EOL, 'sof' at the next SOF,
+    'cut' at the next SOF with the last line cut short. The last frame ends 'eol'."""
+    out = []
+    for i in range(n):
+        h = int(rng.choice([1, 1, 2, rng.integers(1, min(p.MAX_H, 20) + 1)]))
+        w = int(rng.choice([1, 1, 2, rng.integers(1, min(p.MAX_W, 24) + 1)]))
+        lens = [w] + [w if rng.random() < 0.7 else int(rng.integers(1, w + 1)) for _ in range(h - 1)]
+        density = rng.choice([0.0, 0.3, 0.7, 1.0])
+        lines = [rng.random(n) < density for n in lens]
+        end = "eol" if i == n - 1 else str(rng.choice(["eol", "sof", "cut"]))
+        if end == "cut":
+            lines[-1] = lines[-1][:int(rng.integers(1, len(lines[-1]) + 1))]
+        out.append((lines, end))
+    return out
+
+
+def corner_frame(rng, p):
+    """MAX_H lines, the first and the last MAX_W pixels long, the others one pixel: the largest
+    coordinates at a few thousand beats."""
+    lens = [p.MAX_W] + [1] * (p.MAX_H - 2) + [p.MAX_W]
+    return [rng.random(n) < 0.5 for n in lens], "eol"
+
+
+def frame_events(p, frames):
+    """Per-beat events of event_frames (banks alternate from 0) and the model's expect() per frame."""
+    evs, model, closed = [], FrameCtrl(p), []
+    prev = None                                      # (bank, end, last line) of the previous frame
+    for i, (lines, end) in enumerate(frames):
+        bank = i % 2
+        for y, line in enumerate(lines):
+            for x, part in enumerate(line.tolist()):
+                ev = dict.fromkeys(EV_NAMES, 0)
+                ev.update(bank=bank, pix=1, part=int(part), x=x, y=y)
+                if x == 0 and y == 0:
+                    ev["sof"] = 1
+                    if prev and prev[1] != "eol":
+                        ev["close"] = 1 << prev[0]
+                        ev["cut"], ev["cut_y"] = int(prev[1] == "cut"), prev[2]
+                if x == len(line) - 1 and not (end == "cut" and y == len(lines) - 1):
+                    ev["eol"] = 1
+                    if end == "eol" and y == len(lines) - 1:
+                        ev["close"] |= 1 << bank
+                evs.append(ev)
+        prev = (bank, end, len(lines) - 1)
+        model.write("FRAME_H", len(lines) if end == "eol" else 0)
+        closed += model.feed(*frame_beats([np.where(line, 255, 0) for line in lines], end == "cut"))
+    return evs, [expect(fd, p) for fd in closed]
+
+
+class Events:
+    """Drives frame_ctrl's event outputs into moment_acc / line_table, one event per cycle or an idle
+    cycle (probability idle). A SOF waits until can_open(bank); with alloc, the allocation pulse goes
+    out in the cycle before the SOF event, as frame_ctrl's. Inputs change on the falling edge."""
+
+    def __init__(self, dut, rng, idle=0.0, can_open=None, alloc=False):
+        self.dut, self.rng, self.idle, self.alloc = dut, rng, idle, alloc
+        self.can_open = can_open or (lambda bank: True)
+        self.sigs = {n: getattr(dut, "ev_" + n) for n in EV_NAMES if hasattr(dut, "ev_" + n)}
+        self.cycle = 0
+        self.on_cycle = []           # callbacks(cycle, event or None), called after driving each cycle
+        self.drive(None)
+
+    def drive(self, ev):
+        for n, s in self.sigs.items():
+            s.value = ev[n] if ev else 0
+
+    async def run(self, evs, until=lambda: True):
+        """Drive evs, then idle cycles until until() holds."""
+        i, ready = 0, False          # ready: the SOF evs[i] may go out (its bank is allocated)
+        while i < len(evs) or not until():
+            await FallingEdge(self.dut.clk)
+            ev = evs[i] if i < len(evs) else None
+            if ev and ev["sof"] and not self.alloc:
+                ready = self.can_open(ev["bank"])
+            show = bool(ev) and (ready or not ev["sof"]) and not (self.idle and self.rng.random() < self.idle)
+            self.drive(ev if show else None)
+            if show:
+                i, ready = i + 1, False
+            if self.alloc:
+                take = i < len(evs) and evs[i]["sof"] and not ready and self.can_open(evs[i]["bank"])
+                self.dut.alloc.value = int(take)
+                ready = ready or take
+            for f in self.on_cycle:
+                f(self.cycle, ev if show else None)
+            self.cycle += 1

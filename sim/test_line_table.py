@@ -1,0 +1,107 @@
+"""line_table against the golden model: runs, rowend, n_runs and table_full of every frame, read back
+through both read ports, with the bank allocator and the descriptor handshake in the loop.
+
+frame_ctrl's events drive the module directly (one per cycle or with gaps; SOFs allocate a bank the
+cycle before, as frame_ctrl does, and wait while no bank is free); a model of the post-frame stage
+accepts descriptors under random backpressure, reads the bank and releases it.
+"""
+
+import cocotb
+import numpy as np
+import pytest
+
+import simlib
+import stream_tb as tb
+from lirs.fixed.layout import FLAGS
+
+FULL = 1 << FLAGS["table_full"]
+
+
+def dense_frame(p):
+    """Every other pixel set: more runs than MAX_RUNS if the frame can hold them."""
+    w = min(p.MAX_W, 2 * int(np.sqrt(p.MAX_RUNS)) + 2)
+    h = min(p.MAX_H, p.MAX_RUNS // ((w + 1) // 2) + 2)
+    return [np.arange(w) % 2 == 0 for _ in range(h)], "eol"
+
+
+async def check_frames(dut, rng, frames, idle=0.0, ready=0.5, hold=8):
+    p = tb.params()
+    evs, want = tb.frame_events(p, frames)
+
+    def can_open(bank):
+        assert int(dut.next_bank.value) == bank, "banks must alternate"
+        return bool(dut.next_free.value)
+
+    post = tb.PostSide(dut, rng, ("n_runs", "full"), rows=lambda i, desc: want[i]["height"],
+                       ready=ready, hold=hold)
+    task = cocotb.start_soon(post.run())
+    driver = tb.Events(dut, rng, idle, can_open=can_open, alloc=True)
+    await driver.run(evs, until=lambda: len(post.got) == len(want))
+    task.cancel()
+    dut.desc_ready.value = 0
+    for i, ((desc, rowend, runs), w) in enumerate(zip(post.got, want)):
+        tb.compare({"n_runs": desc["n_runs"], "full": desc["full"]},
+                   {"n_runs": w["n_runs"], "full": int(bool(w["flags"] & FULL))}, f"frame {i}")
+        assert rowend == w["rowend"], f"frame {i} rowend: got {rowend} want {w['rowend']}"
+        assert runs == w["runs"], f"frame {i} runs: got {runs} want {w['runs']}"
+        assert desc["bank"] == i % 2
+
+
+async def start(dut):
+    dut.alloc.value = 0
+    await tb.start_clock(dut)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def back_to_back(dut):
+    """One event per cycle; SOFs wait for a bank while the post side holds both."""
+    rng = tb.make_rng(dut, "back_to_back")
+    await start(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 300 * tb.scale()))
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def slow_post_side(dut):
+    rng = tb.make_rng(dut, "slow_post_side")
+    await start(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 60 * tb.scale()), idle=0.3,
+                       ready=0.1, hold=40)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def overflow(dut):
+    """A frame with more runs than the table holds, between ordinary ones."""
+    rng = tb.make_rng(dut, "overflow")
+    p = tb.params()
+    frame = dense_frame(p)
+    if sum(map(len, frame[0])) > 20000 * tb.scale():
+        return                       # too many beats for this level; MAX_RUNS that small is tested
+    await start(dut)
+    frames = tb.event_frames(rng, p, 4)
+    frames.insert(2, frame)
+    await check_frames(dut, rng, frames)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def reset_mid_frame(dut):
+    """A reset in the middle of a frame frees both banks; the next frames start at bank 0."""
+    rng = tb.make_rng(dut, "reset_mid_frame")
+    p = tb.params()
+    await start(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, p, 5))
+    evs, _ = tb.frame_events(p, [tb.corner_frame(rng, p)])
+    driver = tb.Events(dut, rng, can_open=lambda bank: bool(dut.next_free.value), alloc=True)
+    await driver.run(evs[:int(rng.integers(1, len(evs)))])
+    await tb.reset(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, p, 20))
+
+
+PARAMS = [(16, 16, 2), (100, 37, 5), (2048, 2048, 4096)]
+if simlib.level() == "full":
+    PARAMS += [(16, 16, 65535), (4096, 4096, 4095), (64, 64, 8)]
+
+
+@pytest.mark.parametrize("max_w,max_h,max_runs", PARAMS)
+def test_line_table(max_w, max_h, max_runs):
+    simlib.run("line_table", ["line_table.v", "sdp_ram.v"],
+               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs}, test_module="test_line_table")

@@ -1,0 +1,159 @@
+"""lirs_regs (AXI4-Lite register file, SPEC 6.1) against the golden model's register map.
+
+cocotbext-axi's AxiLiteMaster drives the bus with random pauses on all five channels (so write address
+and data arrive apart, and responses are back-pressured). Expected values come from lirs.fixed.layout
+(offsets, reset values, widths) and lirs.fixed.stream.FrameCtrl.write (masking to the width); CONFIG
+from lirs.fixed.params.Params. Every response must be OKAY.
+"""
+
+import itertools
+import os
+import random
+
+import cocotb
+import numpy as np
+import pytest
+from cocotbext.axi import AxiLiteBus, AxiLiteMaster
+
+import simlib
+import stream_tb as tb
+from lirs.fixed.layout import REGS, VERSION
+from lirs.fixed.params import Params
+from lirs.fixed.stream import FrameCtrl
+
+RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
+OFFSETS = {off: name for name, (off, _, _, _) in REGS.items()}
+UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
+
+
+def params():
+    return Params(**{k: int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")})
+
+
+class Bench:
+    def __init__(self, dut, rng):
+        self.dut, self.rng = dut, rng
+        self.axil = AxiLiteMaster(AxiLiteBus.from_prefix(dut, "s_axil"), dut.clk, dut.rst)
+        pause = random.Random(int(rng.integers(1 << 32)))
+        for ch in (self.axil.write_if.aw_channel, self.axil.write_if.w_channel, self.axil.write_if.b_channel,
+                   self.axil.read_if.ar_channel, self.axil.read_if.r_channel):
+            ch.set_pause_generator(itertools.cycle([pause.random() < 0.4 for _ in range(97)]))
+        self.model = FrameCtrl(params())
+        self.ro = {}
+        self.drive_ro()
+
+    def drive_ro(self):
+        """Random values on the read-only inputs."""
+        self.ro = {"FRAMES": int(self.rng.integers(1 << 32)), "DROPPED": int(self.rng.integers(1 << 32)),
+                   "STATUS": int(self.rng.integers(4))}
+        self.dut.frames.value = self.ro["FRAMES"]
+        self.dut.dropped.value = self.ro["DROPPED"]
+        self.dut.in_frame.value = self.ro["STATUS"] & 1
+        self.dut.busy.value = self.ro["STATUS"] >> 1
+
+    def expected(self, offset):
+        name = OFFSETS.get(offset)
+        if name in RW:
+            return self.model.regs[name]
+        if name == "ID":
+            return REGS["ID"][2]
+        if name == "CONFIG":
+            p = params()
+            return p.XW | p.YW << 4 | p.RW << 8 | p.N_LINES << 16 | VERSION << 24
+        return self.ro.get(name, 0)
+
+    async def write(self, offset, data):
+        resp = await self.axil.write(offset, data)
+        assert resp.resp == 0, f"write {offset:#x}: response {resp.resp}"
+
+    async def read(self, offset):
+        resp = await self.axil.read(offset, 4)
+        assert resp.resp == 0, f"read {offset:#x}: response {resp.resp}"
+        return int.from_bytes(resp.data, "little")
+
+    async def check_all(self):
+        for offset in sorted(OFFSETS) + UNMAPPED:
+            got = await self.read(offset)
+            assert got == self.expected(offset), f"{offset:#04x}: got {got:#x} want {self.expected(offset):#x}"
+        for name in RW:
+            got = int(getattr(self.dut, "cfg_" + name.lower()).value)
+            assert got == self.model.regs[name], f"cfg_{name.lower()}: got {got:#x}"
+
+
+async def start(dut, name):
+    rng = tb.make_rng(dut, name)
+    dut.frames.value = 0
+    dut.dropped.value = 0
+    dut.in_frame.value = 0
+    dut.busy.value = 0
+    bench = Bench(dut, rng)
+    await tb.start_clock(dut)
+    return bench, rng
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def reset_values(dut):
+    bench, _ = await start(dut, "reset_values")
+    await bench.check_all()
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def words(dut):
+    """Whole-word writes of random values: each register keeps its width."""
+    bench, rng = await start(dut, "words")
+    for _ in range(20 * tb.scale()):
+        name = str(rng.choice(RW))
+        value = int(rng.integers(1 << 32))
+        await bench.write(REGS[name][0], value.to_bytes(4, "little"))
+        bench.model.write(name, value)
+    bench.drive_ro()
+    await bench.check_all()
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def byte_strobes(dut):
+    """Writes of one or two bytes change only those bytes (before masking to the width)."""
+    bench, rng = await start(dut, "byte_strobes")
+    for _ in range(20 * tb.scale()):
+        name = str(rng.choice(RW))
+        lane, n = int(rng.integers(4)), int(rng.integers(1, 3))
+        n = min(n, 4 - lane)
+        data = rng.integers(0, 256, n, dtype=np.uint8).tobytes()
+        await bench.write(REGS[name][0] + lane, data)
+        old = bench.model.regs[name].to_bytes(4, "little")
+        bench.model.write(name, int.from_bytes(old[:lane] + data + old[lane + n:], "little"))
+    await bench.check_all()
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def ignored_writes(dut):
+    """Writes to read-only and unmapped offsets change nothing."""
+    bench, rng = await start(dut, "ignored_writes")
+    for name in RW:
+        value = int(rng.integers(1 << 32))
+        await bench.write(REGS[name][0], value.to_bytes(4, "little"))
+        bench.model.write(name, value)
+    targets = [off for off, name in OFFSETS.items() if name not in RW] + UNMAPPED
+    for offset in targets:
+        await bench.write(offset, int(rng.integers(1 << 32)).to_bytes(4, "little"))
+    await bench.check_all()
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def reset_restores(dut):
+    bench, rng = await start(dut, "reset_restores")
+    for name in RW:
+        await bench.write(REGS[name][0], int(rng.integers(1 << 32)).to_bytes(4, "little"))
+    await tb.reset(dut)
+    bench.model.reset()
+    await bench.check_all()
+
+
+PARAMS = [(2048, 2048, 4096, 2), (16, 4096, 65535, 8), (100, 37, 2, 1)]
+
+
+@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines", PARAMS)
+def test_lirs_regs(max_w, max_h, max_runs, n_lines):
+    simlib.run("lirs_regs", ["lirs_regs.v"],
+               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines},
+               test_module="test_lirs_regs")

@@ -1,0 +1,117 @@
+"""lirs_stream (frame_ctrl + moment_acc + line_table) against the golden model.
+
+The testbench drives the video port (random idle cycles) and the register inputs, and plays the
+post-frame stage: it accepts descriptors under random backpressure, checks that a waiting descriptor
+holds still, reads the bank through both read ports and releases it after a random time. Every
+descriptor field (frame id, flags, W_f, H_f, n_runs, the ten moments, bounding box, latched
+registers), every rowend entry and every stored run must equal the model's; DROPPED and in_frame are
+checked after every beat segment; no beat but a SOF may ever wait.
+"""
+
+import cocotb
+import pytest
+from cocotb.triggers import RisingEdge
+
+import simlib
+import stream_tb as tb
+from lirs.fixed.layout import FLAGS
+
+FIELDS = ("frame_id", "flags", "width", "height", "n_runs",
+          "m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
+          "xmin", "xmax", "ymin", "ymax",
+          "alpha", "iter_limit", "eq_thr", "cs_thr", "iso_thr", "min_area", "ref_angle")
+STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "table_full")
+
+
+async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 24)):
+    p = tb.params()
+    model = tb.Model(p)
+    post = tb.PostSide(dut, rng, FIELDS, rows=lambda i, desc: desc["height"], ready=ready, hold=hold)
+    task = cocotb.start_soon(post.run())
+    video = tb.Video(dut, rng, idle)
+
+    async def settle():
+        while len(post.got) < len(model.frames) or dut.desc_valid.value:
+            await RisingEdge(dut.clk)
+
+    await tb.play(dut, tb.video_scenario(rng, p, plan, small), video, model, settle)
+    await settle()
+    task.cancel()
+    tb.check_post(post.got, model.frames, FIELDS)
+    assert video.bad_stalls == 0, "a beat other than a SOF was stalled"
+    dut._log.info(f"{len(model.frames)} frames, {video.sof_stalls} SOF stall cycles")
+    return model, video
+
+
+async def start(dut):
+    dut.s_axis_video_tvalid.value = 0
+    await tb.start_clock(dut)
+
+
+def seen_flags(model):
+    return {name for name in FLAGS if any(w["flags"] >> FLAGS[name] & 1 for w in model.frames)}
+
+
+def can_overflow(p):
+    """A frame can hold more runs than the table (at most ceil(MAX_W / 2) per line), and doing so
+    takes few enough beats (about 2 MAX_RUNS)."""
+    return (p.MAX_W + 1) // 2 * p.MAX_H > p.MAX_RUNS and p.MAX_RUNS <= 4096
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def random_streams(dut):
+    rng = tb.make_rng(dut, "random_streams")
+    await start(dut)
+    await run_scenario(dut, rng, tb.fault_plan(rng, 60 * tb.scale(), [f for f in tb.FAULTS if f != "runs"]))
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def every_fault(dut):
+    """Each fault several times (table overflow once); every stream flag must come up."""
+    rng = tb.make_rng(dut, "every_fault")
+    p = tb.params()
+    await start(dut)
+    plan = [f for f in tb.FAULTS if f != "runs"] * 3 * tb.scale() + [None] * 10
+    plan += ["runs"] * can_overflow(p)
+    rng.shuffle(plan)
+    model, _ = await run_scenario(dut, rng, plan)
+    want = set(STREAM_FLAGS) - (set() if can_overflow(p) else {"table_full"})
+    assert want <= seen_flags(model), seen_flags(model)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def back_to_back_tiny(dut):
+    """1x1, 1xN and Nx1 frames without idle cycles, descriptors taken at once."""
+    rng = tb.make_rng(dut, "back_to_back_tiny")
+    await start(dut)
+    await run_scenario(dut, rng, [None] * 150 * tb.scale(), idle=0.0, ready=1.0, hold=0, small=(3, 3))
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def descriptor_backpressure(dut):
+    """desc_ready rarely high: SOF beats wait for a bank; nothing is lost or repeated."""
+    rng = tb.make_rng(dut, "descriptor_backpressure")
+    await start(dut)
+    _, video = await run_scenario(dut, rng, [None] * 30 * tb.scale(), idle=0.0, ready=0.05, hold=30,
+                                  small=(4, 4))
+    assert video.sof_stalls > 0
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def reset_mid_frame(dut):
+    """A reset in a frame: no record for it, no_sof on the next frame, which is measured normally."""
+    rng = tb.make_rng(dut, "reset_mid_frame")
+    await start(dut)
+    model, _ = await run_scenario(dut, rng, [None, None, "reset", None, "reset", None, None])
+    assert any(w["flags"] >> FLAGS["no_sof"] & 1 for w in model.frames)
+
+
+PARAMS = [(16, 16, 8), (64, 48, 4095), (2048, 2048, 4096)]
+if simlib.level() == "full":
+    PARAMS += [(4096, 4096, 65535), (100, 37, 2)]
+
+
+@pytest.mark.parametrize("max_w,max_h,max_runs", PARAMS)
+def test_lirs_stream(max_w, max_h, max_runs):
+    simlib.run("lirs_stream", ["lirs_stream.v", "frame_ctrl.v", "moment_acc.v", "line_table.v", "sdp_ram.v"],
+               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs}, test_module="test_lirs_stream")

@@ -1,0 +1,86 @@
+"""moment_acc against the golden model: the ten raw moments and the bounding box of every frame.
+
+frame_ctrl's events drive the module directly, up to one per cycle: frames of random size (1x1, 1xN,
+Nx1, lines shorter than line 0), closed by their FRAME_H-th EOL, by the next SOF or by a SOF that cuts
+the last line, back to back in alternating banks, and a frame with the largest coordinates.
+"""
+
+import cocotb
+import pytest
+
+import simlib
+import stream_tb as tb
+
+FIELDS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
+          "xmin", "xmax", "ymin", "ymax")
+
+
+LATENCY = 2                          # a frame's results are final two cycles after its close event
+
+
+async def check_frames(dut, rng, frames, idle):
+    """Stream the frames as events; read each bank's results once final, compare with the model.
+    A bank is reopened only after it has been read."""
+    p = tb.params()
+    evs, want = tb.frame_events(p, frames)
+    free = [True, True]
+    closed = []                      # (bank, cycle of its close event), oldest first
+    sel = []                         # the bank being read and the cycle it was selected
+    got = []
+
+    def on_cycle(cycle, ev):
+        if sel and cycle > sel[1]:
+            got.append({f: int(getattr(dut, "desc_" + f).value) for f in FIELDS})
+            free[sel[0]] = True
+            sel.clear()
+        if ev and ev["sof"]:
+            free[ev["bank"]] = False
+        if ev and ev["close"]:
+            # a SOF that closes the previous frame may close a FRAME_H = 1 frame too: older first
+            for bank in sorted(range(2), key=lambda b: b == ev["bank"]):
+                if ev["close"] >> bank & 1:
+                    closed.append((bank, cycle))
+        if not sel and closed and cycle >= closed[0][1] + LATENCY - 1:
+            bank = closed.pop(0)[0]
+            dut.desc_sel.value = bank
+            sel.extend((bank, cycle))
+
+    driver = tb.Events(dut, rng, idle, can_open=lambda bank: free[bank])
+    driver.on_cycle.append(on_cycle)
+    await driver.run(evs, until=lambda: len(got) == len(want))
+    for i, (g, w) in enumerate(zip(got, want)):
+        tb.compare(g, w, f"frame {i}")
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def back_to_back(dut):
+    """Random frames at one event per cycle: every line end and frame end costs no cycle."""
+    rng = tb.make_rng(dut, "back_to_back")
+    await tb.start_clock(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 400 * tb.scale()), idle=0.0)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def with_gaps(dut):
+    rng = tb.make_rng(dut, "with_gaps")
+    await tb.start_clock(dut)
+    await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 200 * tb.scale()), idle=0.4)
+
+
+@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+async def largest_coordinates(dut):
+    """x up to MAX_W - 1 and y up to MAX_H - 1, between small frames."""
+    rng = tb.make_rng(dut, "largest_coordinates")
+    p = tb.params()
+    await tb.start_clock(dut)
+    frames = tb.event_frames(rng, p, 3)
+    frames.insert(1, tb.corner_frame(rng, p))
+    await check_frames(dut, rng, frames, idle=0.0)
+
+
+PARAMS = [(16, 16), (100, 37), (2048, 2048)] + ([(4096, 4096), (16, 4096)] if simlib.level() == "full" else [])
+
+
+@pytest.mark.parametrize("max_w,max_h", PARAMS)
+def test_moment_acc(max_w, max_h):
+    simlib.run("moment_acc", ["moment_acc.v"], {"MAX_W": max_w, "MAX_H": max_h}, test_module="test_moment_acc")

@@ -10,6 +10,8 @@ from pathlib import Path
 
 from cocotb_tools.runner import get_runner
 
+from lirs.engine_rtl import MAKEFLAGS
+
 SIM = Path(__file__).resolve().parent
 REPO = SIM.parent
 RTL = REPO / "rtl"
@@ -28,6 +30,7 @@ def run(toplevel, sources, parameters=None, test_module=None, extra_env=None, ta
     name = tag or "_".join([toplevel] + [f"{k}{v}" for k, v in sorted(parameters.items())])
     build_dir = BUILD / name
     runner = get_runner("verilator")
+    os.environ["MAKEFLAGS"] = MAKEFLAGS          # the runner's make of the verilated model reads it
     runner.build(
         sources=[RTL / s for s in sources],
         includes=[RTL],

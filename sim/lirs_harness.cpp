@@ -79,6 +79,27 @@ public:
         top_->s_axil_bready = 0;
     }
 
+    uint32_t read(uint32_t addr) {
+        top_->s_axis_video_tvalid = 0;
+        top_->s_axil_araddr = addr;
+        top_->s_axil_arvalid = 1;
+        top_->s_axil_rready = 1;
+        for (int guard = 0; !top_->s_axil_arready; ++guard) {
+            tick();
+            if (guard > 1000) fail("AXI4-Lite read not accepted");
+        }
+        tick();
+        top_->s_axil_arvalid = 0;
+        for (int guard = 0; !top_->s_axil_rvalid; ++guard) {
+            tick();
+            if (guard > 1000) fail("AXI4-Lite read not answered");
+        }
+        uint32_t data = top_->s_axil_rdata;
+        tick();
+        top_->s_axil_rready = 0;
+        return data;
+    }
+
     // One clock with beat b offered (or none); returns true when the core took it.
     bool step(const uint8_t* data, const uint8_t* flags) {
         top_->s_axis_video_tvalid = data != nullptr;
@@ -188,7 +209,6 @@ int main(int argc, char** argv) {
     auto t0 = std::chrono::steady_clock::now();
     size_t ev = 0;
     const uint64_t n = c.beats.size() / 2;
-    uint64_t last_activity = 0;
     for (uint64_t i = 0; i < n;) {
         while (ev < c.events.size() && c.events[ev].beat == i) {
             const Event& e = c.events[ev++];
@@ -203,18 +223,15 @@ int main(int argc, char** argv) {
         uint64_t at = bench.cycle();
         if (bench.step(&c.beats[2 * i], &c.beats[2 * i + 1])) {
             if (closes.beat(c.beats[2 * i + 1])) close_cycles.push_back(at);
-            last_activity = bench.cycle();
             ++i;
         }
     }
     uint64_t beats_done = bench.cycle();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // drain: every frame closed by the stream gets its record; wait until the output has been quiet
-    size_t seen = 0;
-    while (bench.cycle() - last_activity < 200000) {
-        bench.step(nullptr, nullptr);
-        if (bench.records.size() != seen) { seen = bench.records.size(); last_activity = bench.cycle(); }
-        if (check && seen == c.expected.size() && seen >= close_cycles.size()) break;
+    // drain: the post-frame stage finishes every closed frame; it is done when STATUS shows it idle twice
+    for (int idle = 0; idle < 2;) {
+        for (int k = 0; k < 64; ++k) bench.step(nullptr, nullptr);
+        idle = (bench.read(LIRS_REG_STATUS) & 2) ? 0 : idle + 1;
     }
     for (size_t k = 0; k < bench.records.size(); ++k) {
         lirs_vec::print_record(k, bench.records[k]);

@@ -37,8 +37,26 @@ csim: $(STAMP)
 	$(BIN)/lirs vectors $(BUILD)/vectors --suite full
 	$(MAKE) -C hls csim AP_TYPES=$(AP_TYPES) VEC=$(abspath $(BUILD)/vectors)
 
+# software engines against the paper and OpenCV, then the RTL core's cycles, latency and frame rates
 bench: $(STAMP)
-	$(HDL_ENV) $(BIN)/lirs bench --json $(BUILD)/bench.json
+	$(HDL_ENV) $(BIN)/lirs bench --engines fixed,rtl,hls --hardware --json $(BUILD)/bench.json
+
+# Yosys + nextpnr: ECP5-25F out of context, iCE40 HX8K/UP5K in a thin top, and the smallest core on the
+# HX8K; results in build/synth/summary.json and summary.md
+synth: $(STAMP)
+	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k --target ice40-hx8k --target ice40-up5k
+	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ice40-hx8k --params 16,16,2,1
+
+# ULX3S (ECP5-25F) bitstream: build/synth/ulx3s/ulx3s.bit
+bitstream: $(STAMP)
+	$(HDL_ENV) $(BIN)/python -m lirs.synth --bitstream
+
+formal: $(STAMP)
+	$(HDL_ENV) LIRS_FORMAL=full $(BIN)/pytest -q tests/test_formal.py
+
+lint: $(STAMP)
+	$(HDL_ENV) verilator --lint-only -Wall -Irtl --top-module lirs_core rtl/*.v
+	$(HDL_ENV) $(BIN)/pytest -q tests/test_rtl_tools.py
 
 sweep: $(STAMP)
 	$(BIN)/lirs sweep --out $(BUILD)/sweep

@@ -6,7 +6,7 @@ import sys
 
 from .errors import LirsError
 
-COMMANDS = ["render", "measure", "sweep", "calibrate", "pose_error", "sort", "bench", "vectors", "demo"]
+COMMANDS = ["render", "measure", "sweep", "calibrate", "pose_error", "sort", "bench", "vectors", "board", "demo"]
 
 
 def build_parser():

@@ -1,9 +1,12 @@
-"""lirs bench: time per 1628x1236 single-part frame, float LIRS beside an OpenCV-only baseline."""
+"""lirs bench: time per 1628x1236 single-part frame, float LIRS beside an OpenCV-only baseline; with
+--hardware also the RTL core's table (lirs.hwbench: clock cycles from the Verilator harness, frames per
+second at the Fmax of build/synth/summary.json)."""
 
 import json
 import platform
 from pathlib import Path
 
+from .. import hwbench
 from ..bench import bench_frame, default_rows, engine_rows, markdown, time_rows
 from ..errors import LirsError
 from ..shapes import SHAPE_NAMES
@@ -21,9 +24,12 @@ def run(args):
     results = time_rows(rows, gray, args.repeats)
     desc = f"{args.width}x{args.height}, one {args.shape} of {args.size:g} px at {args.angle:g} deg"
     print(markdown(results, desc))
+    hardware = hwbench.rows() if args.hardware else None
+    if hardware:
+        print("\n" + hwbench.markdown(hardware))
     if args.json:
         doc = dict(frame=desc, machine=platform.processor() or platform.machine(), python=platform.python_version(),
-                   config=cfg.to_dict(), results=results)
+                   config=cfg.to_dict(), results=results, hardware=hardware)
         try:
             Path(args.json).write_text(json.dumps(doc, indent=1) + "\n")
         except OSError as exc:
@@ -41,5 +47,7 @@ def register(sub):
     p.add_argument("--height", type=int, default=1236)
     p.add_argument("--engines", metavar="LIST", help="also time these lirs.engines engines, e.g. fixed,rtl")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--hardware", action="store_true",
+                   help="add the RTL core's cycles, latency and Fmax-derived frame rate (lirs.hwbench)")
     add_settings_args(p)
     p.set_defaults(func=run)

@@ -1,12 +1,15 @@
-"""The HLS core (hls/) in C simulation against the golden model, record word for record word."""
+"""The C++ engines against the golden model, record word for record word: the HLS core (hls/) in C
+simulation and the RTL core (rtl/) verilated with sim/lirs_harness.cpp. Both read the same vector files
+through hls/lirs_vectors.h. LIRS_SIM_LEVEL=full replays the full vector suite."""
 
+import os
 import re
 import subprocess
 
 import numpy as np
 import pytest
 
-from lirs import engine_hls
+from lirs import engine_hls, engine_rtl
 from lirs.engines import run_events
 from lirs.fixed.cases import fault_cases, frame_events, random_frames, suite
 from lirs.fixed.core import frame_beats
@@ -14,16 +17,25 @@ from lirs.fixed.params import Params
 from lirs.fixed.vectors import write_case
 
 
+ENGINES = {"hls": engine_hls, "rtl": engine_rtl}
+LEVEL = "full" if os.environ.get("LIRS_SIM_LEVEL") == "full" else "quick"
+
+
+@pytest.fixture(scope="module", params=list(ENGINES))
+def engine(request):
+    return ENGINES[request.param]
+
+
 @pytest.fixture(scope="module")
-def runner():
-    return engine_hls.runner(Params())
+def runner(engine):
+    return engine.runner(Params())
 
 
 @pytest.fixture(scope="module")
 def quick_suite(tmp_path_factory):
-    """The quick vector suite (scenes, constrained-random frames, every fault) and its record counts."""
+    """The vector suite (scenes, constrained-random frames, every fault) and its record counts."""
     folder = tmp_path_factory.mktemp("vectors")
-    counts = {name: len(write_case(folder, name, events)) for name, events in suite("quick").items()}
+    counts = {name: len(write_case(folder, name, events)) for name, events in suite(LEVEL).items()}
     return folder, counts
 
 
@@ -61,7 +73,7 @@ def test_check_names_the_mismatching_fields(runner, quick_suite, tmp_path):
     assert "4 records, expected 3" in done.stderr
 
 
-def test_other_parameter_set_through_the_engine():
+def test_other_parameter_set_through_the_engine(engine):
     """Small frame and table limits (oversize and table_full in ordinary frames), three candidate lines,
     every fault, full-frame parts at the width limits, and register writes in the middle of a frame."""
     p = Params(MAX_W=64, MAX_H=48, MAX_RUNS=40, N_LINES=3)
@@ -78,4 +90,17 @@ def test_other_parameter_set_through_the_engine():
     events += frame_events(full[:20, :30])
     want, _ = run_events("fixed", events, p)
     assert len(want) == 40 + 24 + 4  # random frames, fault cases, the four frames above
-    assert engine_hls.run_events(events, p)[0] == want
+    assert engine.run_events(events, p)[0] == want
+
+
+def test_engines_measure_a_scene_alike(engine):
+    """A four-part scene, ROI by ROI: every object field of the C++ engine equals the fixed model's."""
+    from lirs.engines import measure_image
+    from lirs.scene import random_scene, render
+
+    gray, _ = render(random_scene(4, 640, 480, size_range=(100, 160), seed=5))
+    want = measure_image(gray, engine="fixed")
+    got = measure_image(gray, engine=engine.__name__.rsplit("_", 1)[1])
+    assert len(want) == 4 and sum(o["rotation_deg"] is not None for o in want) >= 2
+    for w, g in zip(want, got):
+        assert {k: v for k, v in g.items() if k != "core"} == {k: v for k, v in w.items() if k != "core"}

@@ -1,0 +1,152 @@
+"""Hardware rows of the measured tables: clock cycles of the RTL core from the Verilator harness
+(sim/lirs_harness.cpp through lirs.engine_rtl), frame rates from the Fmax in build/synth/summary.json.
+
+    python -m lirs.hwbench [--json FILE]          the same table as `lirs bench --hardware`
+
+Every figure names the command that reproduces it: the harness replaying (and --check-ing against the
+golden model) a case written to build/hwbench/, or the synthesis run that gave the Fmax.
+"""
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+from . import board, engine_rtl
+from .bench import PAPER_MS, bench_frame
+from .config import LirsConfig
+from .engines import registers
+from .errors import LirsError
+from .fixed.cases import frame_events
+from .fixed.params import Params
+from .fixed.post import unpack
+from .fixed.vectors import write_case
+
+ROOT = engine_rtl.ROOT
+OUT = ROOT / "build" / "hwbench"
+SUMMARY = ROOT / "build" / "synth" / "summary.json"
+W, H = 1628, 1236
+BACK_TO_BACK = 4
+PART_SIZES = (40, 100, 200, 400, 700, 1000)       # longest extent of the plate, pixels
+SUMMARY_RE = re.compile(r"(\d+) records, (\d+) beats in (\d+) cycles \((\d+) input stalls\), ([\d.]+) Mbeat/s")
+
+
+def harness(name, events):
+    """Write case `name` (with the golden model's records) and replay it with --check.
+
+    Returns (command, summary dict, [(record fields, latency cycles)])."""
+    params = Params()
+    write_case(OUT, name, events, params)
+    exe = engine_rtl.runner(params)
+    vec = OUT / f"{name}.vec"
+    done = subprocess.run([str(exe), "--check", str(vec)], capture_output=True, text=True)
+    cmd = f"{exe.relative_to(ROOT)} --check {vec.relative_to(ROOT)}"
+    m = SUMMARY_RE.search(done.stderr)
+    if done.returncode or not m:
+        raise LirsError(f"{cmd} failed: {(done.stderr.strip().splitlines() or ['?'])[-1]}")
+    summary = dict(zip(("records", "beats", "cycles", "stalls"), map(int, m.groups()[:4])), mbeat_s=float(m[5]))
+    records, latency = [], {}
+    for line in done.stdout.splitlines():
+        f = line.split()
+        if f[0] == "record":
+            records.append(unpack([int(w, 16) for w in f[2:]]))
+        elif f[0] == "latency":
+            latency[int(f[1])] = int(f[2])
+    return cmd, summary, [(r, latency.get(i)) for i, r in enumerate(records)]
+
+
+def frame(size=420.0):
+    return bench_frame("plate", size, W, H)
+
+
+def rows(summary_path=SUMMARY):
+    """[{quantity, value, unit, command}] of the hardware table."""
+    regs = registers(LirsConfig())
+    out = []
+
+    def row(quantity, value, unit, command):
+        out.append(dict(quantity=quantity, value=value, unit=unit, command=command))
+
+    cmd, s, recs = harness("single", frame_events(frame(), regs))
+    lat = recs[0][1]
+    row(f"one {W}x{H} frame: input cycles (beats + stalls)", s["beats"] + s["stalls"], "cycles", cmd)
+    row("one frame: last beat to last record word (post-frame latency)", lat, "cycles", cmd)
+    row("one frame: first beat to last record word", s["beats"] + s["stalls"] + lat, "cycles", cmd)
+    row("harness simulation speed", s["mbeat_s"], "Mbeat/s", cmd)
+
+    beats = frame_events(frame(), regs)
+    cmd, s, recs = harness("back_to_back", beats + [beats[-1]] * (BACK_TO_BACK - 1))
+    row(f"{BACK_TO_BACK} back-to-back frames: input stalls", s["stalls"], "cycles", cmd)
+    per_frame = (s["beats"] + s["stalls"]) / BACK_TO_BACK
+    row(f"{BACK_TO_BACK} back-to-back frames: input cycles per frame", int(per_frame) if per_frame.is_integer()
+        else round(per_frame, 1), "cycles", cmd)
+
+    events = []
+    for size in PART_SIZES:
+        events += frame_events(frame(size), regs)
+    cmd, s, recs = harness("latency", events)
+    for f, lat in recs:
+        h = f["ymax"] - f["ymin"] + 1
+        row(f"post-frame latency, part of {h} rows, {f['n_runs']} runs (bound 2 x {h} + 500 = {2 * h + 500})",
+            lat, "cycles", cmd)
+
+    fmax = synth_fmax(summary_path)
+    for target, mhz, cmd in fmax:
+        ms = W * H / (mhz * 1e3)
+        row(f"{target}: frames per second at {mhz:.1f} MHz, {W}x{H} ({ms:.2f} ms per frame, "
+            f"{PAPER_MS / ms:.1f}x the paper's {PAPER_MS:.1f} ms)", round(1e3 / ms, 1), "frames/s", cmd)
+    if not fmax:
+        row("frames per second at Fmax", None, "frames/s", "make synth (no build/synth/summary.json yet)")
+    steps, _ = board.schedule(frame_events(frame(), regs))
+    link = sum(len(data) for data, _ in steps)
+    row(f"ULX3S link limit: {link} bytes per {W}x{H} frame at {board.BAUD / 1e6:g} Mbaud, 10 bits per byte "
+        "(computed)", round(board.BAUD / 10 / link, 3), "frames/s", "lirs board send IMAGE --port /dev/ttyUSB0")
+    return out
+
+
+def synth_fmax(path):
+    """[(target, MHz, command)]: the slowest clock of the ECP5 core and of the ULX3S bitstream, if built."""
+    try:
+        targets = json.loads(Path(path).read_text())["targets"]
+    except (OSError, ValueError, KeyError):
+        return []
+    out = []
+    for name in ("ecp5-25k", "ulx3s"):
+        t = targets.get(name)
+        if t and t["fmax_mhz"]:
+            mhz = min(t["fmax_mhz"].values())
+            if name == "ulx3s":                  # the board runs at its PLL clock, not at its Fmax
+                mhz = min(mhz, t["freq_target_mhz"]) if t["status"] == "pass" else mhz
+            out.append((f"{name} ({t['status']})", mhz, t["command"]))
+    return out
+
+
+def markdown(table):
+    lines = ["RTL core (Verilator harness, cycle-accurate; frame rates from nextpnr's Fmax)", "",
+             "| quantity | value | unit | reproduce with |", "| --- | ---: | --- | --- |"]
+    for r in table:
+        v = "-" if r["value"] is None else f"{r['value']:g}" if isinstance(r["value"], float) else str(r["value"])
+        lines.append(f"| {r['quantity']} | {v} | {r['unit']} | `{r['command']}` |")
+    return "\n".join(lines)
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(prog="python -m lirs.hwbench", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--json", metavar="FILE")
+    args = ap.parse_args(argv)
+    try:
+        table = rows()
+        print(markdown(table))
+        if args.json:
+            Path(args.json).write_text(json.dumps(table, indent=1) + "\n")
+    except (LirsError, OSError) as exc:
+        print(f"lirs.hwbench: error: {exc}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

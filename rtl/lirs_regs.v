@@ -157,5 +157,66 @@ module lirs_regs #(
             s_axil_rvalid <= 1'b0;
         end
     end
+`ifdef FORMAL
+    // AXI4-Lite slave properties (SymbiYosys, rtl/formal/lirs_regs.sby). As the top of a proof the
+    // master is assumed AXI-compliant; inside a larger proof the same rules are checked.
+`ifdef F_LIRS_REGS_TOP
+`define REGS_ASSUME assume
+`else
+`define REGS_ASSUME assert
+`endif
+    reg f_past = 1'b0;
+    always @(posedge clk) f_past <= 1'b1;
+    always @(*) if (!f_past) `REGS_ASSUME(rst);
+
+    // the master: a request is held, unchanged, until it is taken
+    always @(posedge clk) if (f_past && !$past(rst)) begin
+        if ($past(s_axil_awvalid && !s_axil_awready)) `REGS_ASSUME(s_axil_awvalid && $stable(s_axil_awaddr));
+        if ($past(s_axil_wvalid && !s_axil_wready))
+            `REGS_ASSUME(s_axil_wvalid && $stable(s_axil_wdata) && $stable(s_axil_wstrb));
+        if ($past(s_axil_arvalid && !s_axil_arready)) `REGS_ASSUME(s_axil_arvalid && $stable(s_axil_araddr));
+    end
+
+    // outstanding requests: address (and data) accepted, response not yet taken
+    reg [1:0] f_wr_out, f_rd_out;
+    always @(posedge clk)
+        if (rst) begin
+            f_wr_out <= 2'd0;
+            f_rd_out <= 2'd0;
+        end else begin
+            f_wr_out <= f_wr_out + (s_axil_awvalid && s_axil_awready) - (s_axil_bvalid && s_axil_bready);
+            f_rd_out <= f_rd_out + (s_axil_arvalid && s_axil_arready) - (s_axil_rvalid && s_axil_rready);
+        end
+    always @(*) if (f_past && !rst) begin
+        // one response per request, none without one
+        assert(f_wr_out == {1'b0, s_axil_bvalid});
+        assert(f_rd_out == {1'b0, s_axil_rvalid});
+        // address and data of a write are taken together
+        assert(s_axil_awready == s_axil_wready);
+        assert(!(s_axil_awready && !(s_axil_awvalid && s_axil_wvalid)));
+        assert(s_axil_bresp == 2'b00 && s_axil_rresp == 2'b00);
+    end
+    always @(posedge clk) if (f_past && !$past(rst) && !rst) begin
+        // a response is held, unchanged, until it is taken
+        if ($past(s_axil_bvalid && !s_axil_bready)) assert(s_axil_bvalid);
+        if ($past(s_axil_rvalid && !s_axil_rready)) assert(s_axil_rvalid && $stable(s_axil_rdata));
+        // a read returns the register as it was when the address was taken
+        if ($past(s_axil_arvalid && s_axil_arready)) assert(s_axil_rdata == $past(rword));
+        // the configuration changes only by a write
+        if (!$past(s_axil_awvalid && s_axil_awready))
+            assert($stable({cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha, cfg_iter_limit, cfg_eq_thr,
+                            cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle}));
+    end
+    // a full-word write to THRESHOLD reads back as its low 8 bits
+    always @(posedge clk) if (f_past && !$past(rst) && $past(s_axil_awvalid && s_axil_awready)
+                              && $past(waddr) == `LIRS_REG_THRESHOLD && $past(s_axil_wstrb) == 4'hF)
+        assert(cfg_threshold == $past(s_axil_wdata[7:0]));
+    always @(posedge clk) if (f_past && !rst) begin
+        // full rate: one write and one read every other cycle
+        cover(s_axil_bvalid && s_axil_bready && $past(s_axil_bvalid && s_axil_bready, 2)
+              && s_axil_rvalid && s_axil_rready && $past(s_axil_rvalid && s_axil_rready, 2));
+    end
+`undef REGS_ASSUME
+`endif
 endmodule
 `default_nettype wire

@@ -1,0 +1,230 @@
+`default_nettype none
+`include "lirs_layout.vh"
+// Port properties of lirs_stream (rtl/formal/lirs_stream.sby) at small parameters.
+//
+// Environment: the video master keeps a beat stable until it is taken; the post-frame side accepts a
+// descriptor only when it holds no bank and pulses rd_release only while it holds one (the guarantees
+// of post_engine, checked in f_post_engine.v). Everything else (configuration, read addresses, reset
+// at any time after the first cycle) is free.
+//
+// Checked: tready is low only during reset and for a SOF beat while both banks are taken; descriptor
+// k is frame k (frame id), is held stable until taken and carries the registers latched at frame k's
+// SOF; there are never more descriptors than started frames, and a closed frame's descriptor is
+// valid at most SETTLE cycles after the last beat; every beat taken outside a frame counts in DROPPED
+// once, and a frame without geometry faults has exactly W_f x H_f beats and (F_MOMENTS, with
+// moment_acc kept) m00 = its part beats.
+module f_lirs_stream #(
+    parameter MAX_W    = 16,
+    parameter MAX_H    = 16,
+    parameter MAX_RUNS = 2,
+    parameter SETTLE   = 4
+) (
+    input wire                          clk,
+    input wire                          rst,
+    input wire [7:0]                    tdata,
+    input wire                          tvalid,
+    input wire                          tuser,
+    input wire                          tlast,
+    input wire [0:0]                    cfg_ctrl,
+    input wire [7:0]                    cfg_threshold,
+    input wire [15:0]                   cfg_frame_h,
+    input wire [23:0]                   cfg_alpha,
+    input wire [7:0]                    cfg_iter_limit,
+    input wire [16:0]                   cfg_eq_thr,
+    input wire [16:0]                   cfg_cs_thr,
+    input wire [16:0]                   cfg_iso_thr,
+    input wire [31:0]                   cfg_min_area,
+    input wire [23:0]                   cfg_ref_angle,
+    input wire                          desc_ready,
+    input wire [$clog2(MAX_H)-1:0]      rd_row_a,
+    input wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
+    input wire [$clog2(MAX_H)-1:0]      rd_row_b,
+    input wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
+    input wire                          rd_release
+);
+    localparam XW = $clog2(MAX_W);
+    localparam YW = $clog2(MAX_H);
+    localparam RW = $clog2(MAX_RUNS + 1);
+    localparam DW = 16 * 4 + RW + (XW + YW + 1) + (2 * XW + YW + 1) + (XW + 2 * YW + 1) + (3 * XW + YW + 1)
+                    + (2 * XW + 2 * YW + 1) + (XW + 3 * YW + 1) + (4 * XW + YW + 1) + (3 * XW + 2 * YW + 1)
+                    + (2 * XW + 3 * YW + 1) + (XW + 4 * YW + 1) + 2 * XW + 2 * YW + 1;
+    localparam CW = 24 + 8 + 3 * 17 + 32 + 24;          // latched post-frame registers
+
+    wire                 tready, desc_valid, desc_bank, in_frame;
+    wire [15:0]          desc_frame_id, desc_flags, desc_width, desc_height;
+    wire [RW-1:0]        desc_n_runs, rowend_a, rowend_b;
+    wire [XW+YW:0]       m00;
+    wire [2*XW+YW:0]     m10;
+    wire [XW+2*YW:0]     m01;
+    wire [3*XW+YW:0]     m20;
+    wire [2*XW+2*YW:0]   m11;
+    wire [XW+3*YW:0]     m02;
+    wire [4*XW+YW:0]     m30;
+    wire [3*XW+2*YW:0]   m21;
+    wire [2*XW+3*YW:0]   m12;
+    wire [XW+4*YW:0]     m03;
+    wire [XW-1:0]        xmin, xmax;
+    wire [YW-1:0]        ymin, ymax;
+    wire [23:0]          d_alpha, d_ref;
+    wire [7:0]           d_iter;
+    wire [16:0]          d_eq, d_cs, d_iso;
+    wire [31:0]          d_area, dropped;
+    wire [2*XW-1:0]      run_a, run_b;
+
+    lirs_stream #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) dut (
+        .clk(clk), .rst(rst),
+        .s_axis_video_tdata(tdata), .s_axis_video_tvalid(tvalid), .s_axis_video_tready(tready),
+        .s_axis_video_tuser(tuser), .s_axis_video_tlast(tlast),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
+        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
+        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
+        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
+        .desc_height(desc_height), .desc_n_runs(desc_n_runs),
+        .desc_m00(m00), .desc_m10(m10), .desc_m01(m01), .desc_m20(m20), .desc_m11(m11), .desc_m02(m02),
+        .desc_m30(m30), .desc_m21(m21), .desc_m12(m12), .desc_m03(m03),
+        .desc_xmin(xmin), .desc_xmax(xmax), .desc_ymin(ymin), .desc_ymax(ymax),
+        .desc_alpha(d_alpha), .desc_iter_limit(d_iter), .desc_eq_thr(d_eq), .desc_cs_thr(d_cs),
+        .desc_iso_thr(d_iso), .desc_min_area(d_area), .desc_ref_angle(d_ref),
+        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
+        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
+        .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
+
+    wire [DW-1:0] desc = {desc_bank, desc_frame_id, desc_flags, desc_width, desc_height, desc_n_runs,
+`ifdef F_MOMENTS
+                          m00, m10, m01, m20, m11, m02, m30, m21, m12, m03, xmin, xmax, ymin, ymax};
+`else
+                          {(DW - 65 - RW){1'b0}}};
+`endif
+    wire [CW-1:0] d_cfg = {d_alpha, d_iter, d_eq, d_cs, d_iso, d_area, d_ref};
+    wire [CW-1:0] cfg   = {cfg_alpha, cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area,
+                           cfg_ref_angle};
+
+    reg f_past = 1'b0;
+    always @(posedge clk) f_past <= 1'b1;
+    always @(*) if (!f_past) assume(rst);
+
+    wire beat   = tvalid && tready;
+    wire sof    = beat && tuser;
+    wire d_take = desc_valid && desc_ready;
+
+    // frames started, descriptors taken, banks released; the post-frame side holds a bank
+    reg [15:0] f_sof, f_desc, f_rel;
+    reg        f_held;
+    always @(posedge clk)
+        if (rst) begin
+            f_sof  <= 16'd0;
+            f_desc <= 16'd0;
+            f_rel  <= 16'd0;
+            f_held <= 1'b0;
+        end else begin
+            f_sof  <= f_sof + {15'd0, sof};
+            f_desc <= f_desc + {15'd0, d_take};
+            f_rel  <= f_rel + {15'd0, rd_release};
+            if (d_take) f_held <= 1'b1;
+            else if (rd_release) f_held <= 1'b0;
+        end
+    wire [15:0] f_banks   = f_sof - f_rel;         // banks taken by frames
+    wire [15:0] f_pending = f_sof - f_desc;        // started frames without a descriptor taken
+
+    // environment
+    always @(posedge clk) if (f_past && !$past(rst) && $past(tvalid && !tready))
+        assume(tvalid && $stable({tdata, tuser, tlast}));
+    always @(*) begin
+        assume(!(desc_ready && f_held));
+        assume(!(rd_release && !f_held));
+    end
+
+    // the beat taken one cycle ago, as seen by the framing in this cycle: taken outside a frame
+    // (dropped) when it is no SOF and no frame is open now
+    reg       f_b, f_bsof, f_bpart;
+    reg [7:0] f_thr;
+    reg       f_pol;
+    always @(posedge clk) begin
+        f_b     <= beat && !rst;
+        f_bsof  <= tuser;
+        f_bpart <= (tdata >= (tuser ? cfg_threshold : f_thr)) ^ (tuser ? cfg_ctrl[0] : f_pol);
+        if (sof) begin
+            f_thr <= cfg_threshold;
+            f_pol <= cfg_ctrl[0];
+        end
+    end
+    wire f_in = f_b && (f_bsof || in_frame);   // a pixel of frame f_sof - 1
+
+    // per bank (frame parity): beats and part beats of its frame, registers latched at its SOF
+    reg [31:0]   f_drop;
+    reg [9:0]    f_cnt  [0:1];
+    reg [9:0]    f_part [0:1];
+    reg [CW-1:0] f_cfg  [0:1];
+    wire         f_cur = f_sof[0] ^ 1'b1;
+    always @(posedge clk) begin
+        if (rst) f_drop <= 32'd0;
+        else if (f_b && !f_in) f_drop <= f_drop + 32'd1;
+        if (f_in) begin
+            f_cnt[f_cur]  <= (f_bsof ? 10'd0 : f_cnt[f_cur]) + 10'd1;
+            f_part[f_cur] <= (f_bsof ? 10'd0 : f_part[f_cur]) + {9'd0, f_bpart};
+        end
+        if (sof) f_cfg[f_sof[0]] <= cfg;
+    end
+
+    // cycles since the last beat taken, saturating
+    reg [3:0] f_quiet;
+    always @(posedge clk)
+        if (rst || beat) f_quiet <= 4'd0;
+        else if (f_quiet != 4'd15) f_quiet <= f_quiet + 4'd1;
+
+    localparam [15:0] GEOM = (16'd1 << `LIRS_FLAG_BAD_LINE) | (16'd1 << `LIRS_FLAG_OVERSIZE)
+                           | (16'd1 << `LIRS_FLAG_TRUNCATED);
+    wire [9:0] f_area = desc_width[9:0] * desc_height[9:0];
+    always @(*) if (f_past) begin
+        if (rst) assert(!tready);
+        else begin
+            // tready: low only for a SOF beat while both banks are taken
+            assert(f_banks <= 16'd2);
+            assert(tready == (!tuser || f_banks != 16'd2));
+            // descriptor k is frame k; never one without a started frame
+            assert(f_pending <= 16'd2);
+            if (desc_valid) begin
+                assert(f_pending != 16'd0);
+                assert(desc_frame_id == f_desc);
+                assert(d_cfg == f_cfg[f_desc[0]]);
+                if ((desc_flags & GEOM) == 16'd0) begin
+                    assert(desc_width <= MAX_W && desc_height <= MAX_H);
+                    assert(f_area == f_cnt[f_desc[0]]);
+`ifdef F_MOMENTS
+                    assert(m00 == f_part[f_desc[0]]);
+`endif
+                end
+            end
+            // a closed frame's descriptor is not lost
+            if (f_quiet >= SETTLE && !in_frame && f_pending != 16'd0) assert(desc_valid);
+            assert(dropped == f_drop);
+        end
+    end
+    always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready))
+        assert(desc_valid && $stable(desc) && $stable(d_cfg));
+
+    // reachability: each stream fault in a descriptor, a stalled SOF, back-to-back 1x1 frames,
+    // a descriptor after a reset in the middle of a frame
+    reg f_b2b, f_rst_mid;
+    always @(posedge clk)
+        if (!f_past) begin
+            f_b2b     <= 1'b0;
+            f_rst_mid <= 1'b0;
+        end else begin
+            if (sof && f_b && f_bsof) f_b2b <= 1'b1;
+            if (rst && in_frame) f_rst_mid <= 1'b1;
+        end
+    always @(*) if (f_past && !rst) begin
+        cover(desc_valid && desc_flags[`LIRS_FLAG_BAD_LINE]);
+        cover(desc_valid && desc_flags[`LIRS_FLAG_NO_SOF]);
+        cover(desc_valid && desc_flags[`LIRS_FLAG_OVERSIZE]);
+        cover(desc_valid && desc_flags[`LIRS_FLAG_TRUNCATED]);
+        cover(desc_valid && desc_flags[`LIRS_FLAG_TABLE_FULL]);
+        cover(desc_valid && desc_flags == 16'd0 && m00 == 0 && desc_width == 2 && desc_height == 2);
+        cover(tvalid && tuser && !tready);
+        cover(f_b2b && d_take && f_desc == 16'd1);
+        cover(f_rst_mid && d_take);
+    end
+endmodule
+`default_nettype wire

@@ -111,7 +111,7 @@ public:
         top_->eval();  // tready may depend on the offered beat
         bool taken = data && top_->s_axis_video_tready;
         if (data && !taken) ++stalls_;
-        tick();
+        edge();
         return taken;
     }
 
@@ -128,7 +128,15 @@ private:
         top_->m_axis_rec_tready = 1;
     }
 
+    // One clock: the falling half settles the inputs set since the last edge, then the rising edge.
     void tick() {
+        top_->eval();
+        edge();
+    }
+
+    // The rising edge, inputs settled; clk stays low afterwards (the next eval is its falling half, which
+    // Verilator merges with the settling of the next inputs: two evaluations per clock, not three).
+    void edge() {
         // the record sink samples at the rising edge, like the core
         bool take = top_->m_axis_rec_tvalid && top_->m_axis_rec_tready;
         uint32_t word = top_->m_axis_rec_tdata;
@@ -136,7 +144,6 @@ private:
         top_->clk = 1;
         top_->eval();
         top_->clk = 0;
-        top_->eval();
         ++cycle_;
         if (take) {
             current_.push_back(word);

@@ -16,7 +16,7 @@ def register(sub):
     p = sub.add_parser("demo", help="sort the bundled scene with every engine and compare with the truth")
     p.add_argument("--out", default="build/demo", help="folder for the image, its truth and the results")
     p.add_argument("--scene", default=str(SCENE), help="scene JSON (default: the bundled one)")
-    p.add_argument("--engines", default="float,subpixel,fixed",
+    p.add_argument("--engines", default="float,subpixel,fixed,rtl",
                    help="comma-separated: float (binary), subpixel (float, gray-level moments), fixed, rtl, hls")
     p.add_argument("--target", type=float, default=0.0, help="target pose angle of every part, degrees")
     p.set_defaults(func=run)

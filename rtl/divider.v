@@ -63,7 +63,7 @@ module divider #(
         end
         if (fix) begin
             quo <= neg ? ~{1'b0, s} : {1'b0, s};
-            rem <= neg ? d - r - 1'b1 : r;
+            rem <= neg ? d + ~r : r;                   // d - r - 1, one carry chain
         end
     end
 

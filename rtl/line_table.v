@@ -10,7 +10,7 @@
 // cycles after the close event, when the last writes of moment_acc and of this table are done)
 // -> held by the post-frame stage (desc accepted) -> free (rd_release). Descriptors are issued in
 // frame order. The read ports address the bank of the descriptor accepted most recently (also in
-// the cycle of the accept); their data follows one cycle after the address.
+// the cycle of the accept); their data follows two cycles after the address (sdp_ram's data register).
 module line_table #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
@@ -75,21 +75,26 @@ module line_table #(
     reg       post_bank;                                  // bank of the last accepted descriptor
     wire      accept = desc_valid & desc_ready;
     wire [1:0] released = {rd_release & post_bank, rd_release & ~post_bank};
-    assign next_free  = ~busy[next_bank];
+    wire [1:0] busy_n   = (busy | ({1'b0, alloc} << next_bank)) & ~released;
+    wire       nbank_n  = alloc ? ~next_bank : next_bank;
+    reg        free_r;                                    // ~busy[next_bank], registered: it gates tready
+    assign next_free  = free_r;
     assign desc_valid = ready[desc_bank];
     always @(posedge clk) begin
         if (rst) begin
             busy      <= 2'b00;
+            free_r    <= 1'b1;
             ready     <= 2'b00;
             closed    <= 2'b00;
             next_bank <= 1'b0;
             desc_bank <= 1'b0;
             post_bank <= 1'b0;
         end else begin
-            busy   <= (busy | ({1'b0, alloc} << next_bank)) & ~released;
+            busy   <= busy_n;
+            free_r <= ~busy_n[nbank_n];
             closed <= ev_close;                           // the frame's last writes are in stage 2
             ready  <= (ready | closed) & ~({1'b0, accept} << desc_bank);
-            if (alloc) next_bank <= ~next_bank;
+            next_bank <= nbank_n;
             if (accept) begin
                 desc_bank <= ~desc_bank;
                 post_bank <= desc_bank;

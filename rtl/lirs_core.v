@@ -49,10 +49,18 @@ module lirs_core #(
     wire [31:0] cfg_min_area, dropped;
     wire        in_frame, busy;
     reg  [31:0] frames;
+    reg         rec_end;
 
+    // FRAMES counts a record one cycle after its last word: tlast comes straight from a block RAM
+    // output, too late in the cycle for a 32-bit increment behind it
     always @(posedge clk)
-        if (rst) frames <= 32'd0;
-        else if (m_axis_rec_tvalid && m_axis_rec_tready && m_axis_rec_tlast) frames <= frames + 32'd1;
+        if (rst) begin
+            rec_end <= 1'b0;
+            frames  <= 32'd0;
+        end else begin
+            rec_end <= m_axis_rec_tvalid && m_axis_rec_tready && m_axis_rec_tlast;
+            if (rec_end) frames <= frames + 32'd1;
+        end
 
     lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) regs (
         .clk(clk), .rst(rst),

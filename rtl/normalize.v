@@ -43,13 +43,16 @@ module normalize #(
     wire                step = (cyc >= 4'd1 && cyc <= 4'd3) || (cyc >= 4'd7 && cyc <= 4'd9);
     reg         [W-1:0] ref_or;               // OR of |v_i|
 
-    // cycles 1-3: low half of |v_j| (j = cyc - 1, in v0_r); cycles 2-4: high half, OR into ref_or
-    wire signed [W-1:0] va  = v0_r;
-    wire        [H:0]   lo  = {1'b0, va[W-1] ? ~va[H-1:0] : va[H-1:0]} + {{H{1'b0}}, va[W-1]};
-    reg         [H-1:0] lo_r;
-    reg         [W-H-1:0] hi_r;
-    reg                 neg_r, cy_r;
-    wire        [W-H-1:0] hi = (neg_r ? ~hi_r : hi_r) + {{(W - H - 1){1'b0}}, cy_r};
+    // cycles 1-3: low half of |v_j| (j = cyc - 1, in v0_r), and both candidates of the high half (with
+    // and without the low half's carry, each a carry chain of its own); cycles 2-4: the carry picks
+    // one, OR into ref_or
+    wire signed [W-1:0]   va  = v0_r;
+    wire        [H:0]     lo  = {1'b0, va[W-1] ? ~va[H-1:0] : va[H-1:0]} + {{H{1'b0}}, va[W-1]};
+    wire        [W-H-1:0] hc  = va[W-1] ? ~va[W-1:H] : va[W-1:H];
+    reg         [H-1:0]   lo_r;
+    reg         [W-H-1:0] hi_r, hi1_r;                              // hc, hc + 1
+    reg                   cy_r;
+    wire        [W-H-1:0] hi = cy_r ? hi1_r : hi_r;
 
     // cycle 5: bitlen per 16-bit group; cycle 6: the highest non-empty group
     reg  [16*G-1:0] ref_ext;
@@ -60,7 +63,7 @@ module normalize #(
     reg  [4:0]      gbl [0:G-1];
     reg  [SHW-1:0]  sh;
     reg  [31:0]     sh_n;
-    integer g;
+    integer g, gq;                       // one loop variable per always block
     always @* begin
         sh_n = 32'd0;
         for (g = 0; g < G; g = g + 1)
@@ -96,12 +99,12 @@ module normalize #(
         if (cyc >= 4'd1 && cyc <= 4'd3) begin
             lo_r  <= lo[H-1:0];
             cy_r  <= lo[H];
-            hi_r  <= va[W-1:H];
-            neg_r <= va[W-1];
+            hi_r  <= hc;
+            hi1_r <= hc + {{(W - H - 1){1'b0}}, 1'b1};
         end
         if (cyc >= 4'd2 && cyc <= 4'd4) ref_or <= ref_or | {hi, lo_r};
         if (cyc == 4'd5)
-            for (g = 0; g < G; g = g + 1) gbl[g] <= bitlen16(ref_ext[16 * g +: 16]);
+            for (gq = 0; gq < G; gq = gq + 1) gbl[gq] <= bitlen16(ref_ext[16 * gq +: 16]);
         if (cyc == 4'd6) sh <= sh_n[SHW-1:0];
         if (cyc >= 4'd7 && cyc <= 4'd9) ys_r <= ys[44:0];
         if (cyc == 4'd8) o0 <= o_n;

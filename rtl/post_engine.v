@@ -189,10 +189,13 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
     wire                    cdiv_done, cdiv_busy;
     wire signed [CENT_W:0]  cdiv_q;
     wire [NW:0]             cdiv_r;
-    wire [MW1:0]            cnum_m = (cst == 3'd1) ? {{(MW1 + 1 - MW10){1'b0}}, m10} : {{(MW1 + 1 - MW01){1'b0}}, m01};
+    // numerator of the next division (m10 at the start, m01 once xc is done), registered with cdiv_go
+    // so that its adder is not in front of the divider's own start logic
+    wire [MW1:0]            cnum_m = (cst == 3'd1) ? {{(MW1 + 1 - MW01){1'b0}}, m01} : {{(MW1 + 1 - MW10){1'b0}}, m10};
+    reg  [MW1+18:0]         cdiv_num;
+    always @(posedge clk) cdiv_num <= {1'b0, cnum_m, 17'd0} + {{(MW1 + 19 - NW){1'b0}}, n};
     divider #(.NUM_W(MW1 + 19), .DEN_W(NW + 1), .QUO_W(CENT_W)) u_cdiv (
-        .clk(clk), .rst(rst), .start(cdiv_go),
-        .num({1'b0, cnum_m, 17'd0} + {{(MW1 + 19 - NW){1'b0}}, n}), .den({n, 1'b0}),
+        .clk(clk), .rst(rst), .start(cdiv_go), .num(cdiv_num), .den({n, 1'b0}),
         .done(cdiv_done), .busy(cdiv_busy), .quo(cdiv_q), .rem(cdiv_r));
     wire [CENT_W:0]   xr     = {1'b0, xc} + {{(CENT_W - 14){1'b0}}, 15'd16384};
     wire [CENT_W:0]   yr     = {1'b0, yc} + {{(CENT_W - 14){1'b0}}, 15'd16384};
@@ -481,6 +484,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         .done(walk_done), .overlap(walk_ov));
 
     reg  [3:0]          ln;                       // line being set up, then the line being chosen
+    reg                 ln_more;                  // ln + 1 < lines, set with ln (out of the start logic)
     wire [N_LINES-1:0]  rs_ready, rs_idle;
     wire [NW-1:0]       rs_ga [0:N_LINES-1];
     wire [NW-1:0]       rs_gb [0:N_LINES-1];
@@ -563,7 +567,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
     wire y0_go   = cent_done && !y0_l && mac_free;
     wire m_norm  = (state == S_AXIS_W || state == S_DIR_W) && mac_done && norm_idle;   // main starts normalize
     wire m_cor   = (state == S_NORMA_W && norm_done) || state == S_LSTART ||
-                   (state == S_LROT_W && !y0_go && cor_idle && y0_l && mac_done && ln + 4'd1 < lines) ||
+                   (state == S_LROT_W && !y0_go && cor_idle && y0_l && mac_done && ln_more) ||
                    (state == S_CORDD_Q && cor_idle);
 
     integer j;
@@ -649,24 +653,25 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                 p2002 <= {{(MW2 + 1 - MW20){1'b0}}, desc_m20} + {{(MW2 + 1 - MW02){1'b0}}, desc_m02};
                 p3012 <= {{(MW3 + 1 - MW30){1'b0}}, desc_m30} + {{(MW3 + 1 - MW12){1'b0}}, desc_m12};
                 p2103 <= {{(MW3 + 1 - MW21){1'b0}}, desc_m21} + {{(MW3 + 1 - MW03){1'b0}}, desc_m03};
-                p3202 <= {{(MW2 + 1 - MW20){1'b0}}, desc_m20, 1'b0} + {{(MW2 + 2 - MW20){1'b0}}, desc_m20}
-                       + {{(MW2 + 2 - MW02){1'b0}}, desc_m02};
-                p2032 <= {{(MW2 + 1 - MW02){1'b0}}, desc_m02, 1'b0} + {{(MW2 + 2 - MW02){1'b0}}, desc_m02}
-                       + {{(MW2 + 2 - MW20){1'b0}}, desc_m20};
                 xc <= {CENT_W{1'b0}};  yc <= {CENT_W{1'b0}};  axis <= 23'd0;
                 overlap <= {NW{1'b0}};  area_s <= {NW{1'b0}};  area_l <= {NW{1'b0}};  n_used <= 4'd0;
                 walked <= 1'b0;  centro <= 1'b0;  y0_l <= 1'b0;  lines_done <= 1'b0;  tail_ok <= 1'b0;
                 cst <= 3'd0;
                 state <= S_START;
             end
-            S_START: if (empty) begin
-                rd_release <= 1'b1;
-                state      <= S_HEAD;
-            end else begin
-                cst     <= 3'd1;
-                cdiv_go <= 1'b1;
-                launch(P_AXIS, P_AXIS_E);
-                state   <= S_AXIS_W;
+            S_START: begin
+                // 2 m20 + (m20 + m02), one adder a cycle after the accept (first used at c21 op 3)
+                p3202 <= {{(MW2 + 1 - MW20){1'b0}}, m20, 1'b0} + {1'b0, p2002};
+                p2032 <= {{(MW2 + 1 - MW02){1'b0}}, m02, 1'b0} + {1'b0, p2002};
+                if (empty) begin
+                    rd_release <= 1'b1;
+                    state      <= S_HEAD;
+                end else begin
+                    cst     <= 3'd1;
+                    cdiv_go <= 1'b1;
+                    launch(P_AXIS, P_AXIS_E);
+                    state   <= S_AXIS_W;
+                end
             end
             S_AXIS_W: if (m_norm) state <= S_NORMA_W;               // normalize([A - C, -2B, T])
             S_NORMA_W: if (norm_done) begin
@@ -687,12 +692,13 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             S_LSTART: begin                                        // line_setup: phi_1 = axis + ALPHA
                 phi   <= {1'b0, axis} + alpha;
                 ln    <= 4'd0;
+                ln_more <= (lines > 4'd1);
                 state <= S_LROT_W;
             end
             S_LROT_W: if (!y0_go && cor_idle && y0_l && mac_done) begin
                 lc <= cor_s[19] ? -cor_c : cor_c;                  // the same line with S >= 0
                 ls <= cor_s[19] ? -cor_s : (cor_s == 20'sd0) ? 20'sd1 : cor_s;
-                if (ln + 4'd1 < lines) phi <= phi + alpha;          // rotate the next line meanwhile
+                if (ln_more) phi <= phi + alpha;                    // rotate the next line meanwhile
                 else lines_done <= 1'b1;
                 launch(P_LINE, P_LINE_E);
                 state <= S_LMAC_W;
@@ -700,7 +706,8 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             S_LMAC_W: if (mac_done) begin
                 for (j = 0; j < N_LINES; j = j + 1) rs_load[j] <= ({28'd0, ln} == j);
                 ln      <= ln + 4'd1;
-                state   <= (ln + 4'd1 < lines) ? S_LROT_W : S_WALK_GO;
+                ln_more <= (ln + 4'd2 < lines);
+                state   <= ln_more ? S_LROT_W : S_WALK_GO;
             end
             S_WALK_GO: if (rs_load == {N_LINES{1'b0}} && (rs_ready & used_lines) == used_lines) begin
                 walk_go <= 1'b1;
@@ -712,6 +719,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                 overlap    <= walk_ov;
                 centro     <= ({2'b00, walk_ov, 16'd0} >= csn);
                 ln         <= 4'd0;
+                ln_more    <= (lines > 4'd1);
                 cs         <= 3'd0;
                 state      <= S_CHOOSE;
             end
@@ -730,8 +738,9 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                 nw_s   <= c_np + (c_sq ? s_nz : {NW{1'b0}});
                 xw_s   <= s_xp + (c_sq ? s_xz : {MW10{1'b0}});
                 state  <= S_HEAD;
-            end else if (ln + 4'd1 < lines) begin
-                ln <= ln + 4'd1;
+            end else if (ln_more) begin
+                ln      <= ln + 4'd1;
+                ln_more <= (ln + 4'd2 < lines);
                 cs <= 3'd0;
             end else begin
                 state <= S_HEAD;
@@ -760,10 +769,14 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             end
             default: if (c21_done && !rp_writing) state <= S_IDLE;
         endcase
-        if (rst) begin
-            state   <= S_IDLE;
-            mac_run <= 1'b0;
-            cst     <= 3'd0;
+        if (rst) begin                  // the pulses too: a reset must not release a bank or start a unit
+            state      <= S_IDLE;
+            mac_run    <= 1'b0;
+            cst        <= 3'd0;
+            cdiv_go    <= 1'b0;
+            walk_go    <= 1'b0;
+            rd_release <= 1'b0;
+            rs_load    <= {N_LINES{1'b0}};
         end
     end
 

@@ -24,6 +24,8 @@ module result_pack (
     localparam [5:0] TAIL = `LIRS_FIELD_DIRECTION_WORD;
     localparam [6:0] ROOM = 64 - NWORDS;
 
+    // distributed RAM: read into a fabric register, so tdata and tlast leave the core from a flip-flop
+    (* ram_style = "distributed" *)
     reg  [32:0] mem [0:63];              // {tlast, word}
     reg  [5:0]  wp, rp, wi;
     reg  [6:0]  n;                       // words in mem

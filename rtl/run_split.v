@@ -196,12 +196,11 @@ module run_split (clk, rst, load, ld_d, ld_cn, ld_k, ld_boff, ready, f_valid, f_
             mult18 u_mul (.clk(clk), .a({{(17 - XW){1'b0}}, sp4}), .b({{(17 - XW){1'b0}}, cnt4}), .p(prod6));
 
             // stage 5: counts; the row step one stage later, so that g includes the step's run
-            reg                   v5, v6, st5;
+            reg                   v5, st5;
             reg        [NW-1:0]   g_r;
             reg signed [UW-1:0]   u_r;
             always @(posedge clk) begin
                 v5  <= v4 && !rst;
-                v6  <= v5 && !rst;
                 st5 <= st4 && !rst;
                 if (load) begin
                     g_r <= {NW{1'b0}};
@@ -236,8 +235,13 @@ module run_split (clk, rst, load, ld_d, ld_cn, ld_k, ld_boff, ready, f_valid, f_
         end
     end
 
-    assign idle = !(sd[0].v1 || sd[0].v2 || sd[0].v3 || sd[0].v4 || sd[0].v5 || sd[0].v6 ||
-                    sd[1].v1 || sd[1].v2 || sd[1].v3 || sd[1].v4 || sd[1].v5 || sd[1].v6);
+    // idle: no run in stages 1-6, registered from what enters them, so that no wide OR sits in front
+    // of the caller's control logic
+    reg idle_r;
+    always @(posedge clk)
+        idle_r <= rst || !(f_valid[0] || sd[0].v1 || sd[0].v2 || sd[0].v3 || sd[0].v4 || sd[0].v5 ||
+                           f_valid[1] || sd[1].v1 || sd[1].v2 || sd[1].v3 || sd[1].v4 || sd[1].v5);
+    assign idle = idle_r;
     wire unused = &{1'b0, cn_busy, k_busy};
 endmodule
 `default_nettype wire

@@ -1,6 +1,11 @@
 `default_nettype none
-// Simple dual-port RAM: one write port, one registered read port (ECP5 DP16KD when inferred).
-// A read of the address being written returns the old contents.
+// Simple dual-port RAM: one write port, one read port with two registers (address, then data), so read
+// data follows its address by two cycles. The data register is the block RAM's own output register:
+// an ECP5 DP16KD without it has ~5.8 ns clock-to-out, ~1 ns with it. Yosys does not infer that
+// register, so an ECP5 build (LIRS_ECP5) instantiates the DP16KD tiles (up to 16384 words); other
+// targets and simulation infer the RAM and keep the data register in fabric.
+// A read of a word while it is written has undefined data on the ECP5 tiles (the line table never
+// uses such a read: the post-frame stage reads the other bank).
 module sdp_ram #(
     parameter DEPTH = 1024,
     parameter DW    = 18
@@ -10,12 +15,68 @@ module sdp_ram #(
     input  wire [$clog2(DEPTH)-1:0] waddr,
     input  wire [DW-1:0]            wdata,
     input  wire [$clog2(DEPTH)-1:0] raddr,
-    output reg  [DW-1:0]            rdata
+    output wire [DW-1:0]            rdata
 );
-    reg [DW-1:0] mem [0:DEPTH-1];
-    always @(posedge clk) begin
-        if (we) mem[waddr] <= wdata;
-        rdata <= mem[raddr];
-    end
+`ifdef LIRS_ECP5
+    localparam TILES = (DEPTH <= 16384);
+`else
+    localparam TILES = 0;
+`endif
+    generate
+        if (TILES) begin : ebr
+`ifdef LIRS_ECP5
+            // DP16KD in its widest mode holding DEPTH words: 16384 x 1 .. 1024 x 18; port A writes,
+            // port B reads. The word address sits in AD[13:14-AB]; in the x18 mode AD[1:0] are byte
+            // enables of the writing port.
+            localparam WM = (DEPTH <= 1024) ? 18 : (DEPTH <= 2048) ? 9 : (DEPTH <= 4096) ? 4 :
+                            (DEPTH <= 8192) ? 2 : 1;
+            localparam AB = (WM == 18) ? 10 : (WM == 9) ? 11 : (WM == 4) ? 12 : (WM == 2) ? 13 : 14;
+            localparam NT = (DW + WM - 1) / WM;
+            wire [NT*WM-1:0] wd = {{WM{1'b0}}, wdata};                     // zero-padded to NT tiles
+            wire [13:0] wa = ({14'd0, waddr} << (14 - AB)) | ((WM == 18) ? 14'd3 : 14'd0);
+            wire [13:0] ra = {14'd0, raddr} << (14 - AB);
+            wire [NT*18-1:0] q;
+            genvar t;
+            for (t = 0; t < NT; t = t + 1) begin : tile
+                wire [17:0] di = {18'd0, wd[t*WM +: WM]};
+                DP16KD #(.DATA_WIDTH_A(WM), .DATA_WIDTH_B(WM), .REGMODE_A("NOREG"), .REGMODE_B("OUTREG"),
+                         .WRITEMODE_A("NORMAL"), .WRITEMODE_B("NORMAL")) ram (
+                    .CLKA(clk), .CEA(1'b1), .OCEA(1'b1), .WEA(we), .RSTA(1'b0),
+                    .CSA0(1'b0), .CSA1(1'b0), .CSA2(1'b0),
+                    .ADA0(wa[0]), .ADA1(wa[1]), .ADA2(wa[2]), .ADA3(wa[3]), .ADA4(wa[4]), .ADA5(wa[5]),
+                    .ADA6(wa[6]), .ADA7(wa[7]), .ADA8(wa[8]), .ADA9(wa[9]), .ADA10(wa[10]), .ADA11(wa[11]),
+                    .ADA12(wa[12]), .ADA13(wa[13]),
+                    .DIA0(di[0]), .DIA1(di[1]), .DIA2(di[2]), .DIA3(di[3]), .DIA4(di[4]), .DIA5(di[5]),
+                    .DIA6(di[6]), .DIA7(di[7]), .DIA8(di[8]), .DIA9(di[9]), .DIA10(di[10]), .DIA11(di[11]),
+                    .DIA12(di[12]), .DIA13(di[13]), .DIA14(di[14]), .DIA15(di[15]), .DIA16(di[16]),
+                    .DIA17(di[17]),
+                    .CLKB(clk), .CEB(1'b1), .OCEB(1'b1), .WEB(1'b0), .RSTB(1'b0),
+                    .CSB0(1'b0), .CSB1(1'b0), .CSB2(1'b0),
+                    .ADB0(ra[0]), .ADB1(ra[1]), .ADB2(ra[2]), .ADB3(ra[3]), .ADB4(ra[4]), .ADB5(ra[5]),
+                    .ADB6(ra[6]), .ADB7(ra[7]), .ADB8(ra[8]), .ADB9(ra[9]), .ADB10(ra[10]), .ADB11(ra[11]),
+                    .ADB12(ra[12]), .ADB13(ra[13]),
+                    .DIB0(1'b0), .DIB1(1'b0), .DIB2(1'b0), .DIB3(1'b0), .DIB4(1'b0), .DIB5(1'b0),
+                    .DIB6(1'b0), .DIB7(1'b0), .DIB8(1'b0), .DIB9(1'b0), .DIB10(1'b0), .DIB11(1'b0),
+                    .DIB12(1'b0), .DIB13(1'b0), .DIB14(1'b0), .DIB15(1'b0), .DIB16(1'b0), .DIB17(1'b0),
+                    .DOB0(q[18*t]), .DOB1(q[18*t+1]), .DOB2(q[18*t+2]), .DOB3(q[18*t+3]),
+                    .DOB4(q[18*t+4]), .DOB5(q[18*t+5]), .DOB6(q[18*t+6]), .DOB7(q[18*t+7]),
+                    .DOB8(q[18*t+8]), .DOB9(q[18*t+9]), .DOB10(q[18*t+10]), .DOB11(q[18*t+11]),
+                    .DOB12(q[18*t+12]), .DOB13(q[18*t+13]), .DOB14(q[18*t+14]), .DOB15(q[18*t+15]),
+                    .DOB16(q[18*t+16]), .DOB17(q[18*t+17]));
+                localparam N = ((t + 1) * WM > DW) ? DW - t * WM : WM;   // data bits in this tile
+                assign rdata[t*WM +: N] = q[18*t +: N];
+            end
+`endif
+        end else begin : inf
+            reg [DW-1:0] mem [0:DEPTH-1];
+            reg [DW-1:0] q, q2;
+            always @(posedge clk) begin
+                if (we) mem[waddr] <= wdata;
+                q  <= mem[raddr];
+                q2 <= q;
+            end
+            assign rdata = q2;
+        end
+    endgenerate
 endmodule
 `default_nettype wire

@@ -7,7 +7,8 @@
 // in ascending order. Row k of both sides forms pair k. Per side, a bound reader streams rowend[] into
 // a queue (row r spans rowend[r-1] .. rowend[r] - 1), and a run reader issues one run read per cycle
 // (an empty row costs one cycle) into a second queue; the split feed (f_*) is the read data. Read data
-// is registered before any logic (a block RAM's unregistered output comes late in the cycle).
+// follows its address by two cycles and comes from the block RAM's output register, so it feeds the
+// queues and the split directly.
 // The merge pops the queue heads of one pair like a two-list interval intersection and adds every
 // common pixel twice (once for each of the two mirror pixels), or once in the centre row when cy2 is
 // even (pair 0 is row c with itself; its side B copy is not fed to the split).
@@ -72,26 +73,35 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
             wire [EW-1:0] peek [0:1];                     // the entry after the head
             wire [1:0]    refl;
             for (f = 0; f < 2; f = f + 1) begin : q
+                // pk is mem[rp] (whenever that entry has been written), from registers so that the merge
+                // compares registers rather than distributed-RAM reads: pk0 and pk1 hold the entries at
+                // rp and rp + 1 after this cycle's write, and the refill of the last cycle picks one
                 reg [EW-1:0] mem [0:7];
-                reg [EW-1:0] hd;
-                reg [2:0]    wp, rp;
+                reg [EW-1:0] hd, pk0, pk1;
+                reg [2:0]    wp, rp, rp1;                 // rp1 = rp + 1
                 reg [3:0]    n;                           // entries in mem
-                reg          hv;
+                reg          hv, rf;
                 wire         refill = (!hv || pop[f]) && (n != 4'd0);
+                wire [EW-1:0] pk    = rf ? pk1 : pk0;
                 always @(posedge clk) begin
+                    pk0 <= (push[f] && wp == rp) ? din[f] : mem[rp];
+                    pk1 <= (push[f] && wp == rp1) ? din[f] : mem[rp1];
+                    rf  <= refill;
                     if (rst || start) begin
-                        wp <= 3'd0;
-                        rp <= 3'd0;
-                        n  <= 4'd0;
-                        hv <= 1'b0;
+                        wp  <= 3'd0;
+                        rp  <= 3'd0;
+                        rp1 <= 3'd1;
+                        n   <= 4'd0;
+                        hv  <= 1'b0;
                     end else begin
                         if (push[f]) begin
                             mem[wp] <= din[f];
                             wp      <= wp + 3'd1;
                         end
                         if (refill) begin
-                            hd <= mem[rp];
-                            rp <= rp + 3'd1;
+                            hd  <= pk;
+                            rp  <= rp1;
+                            rp1 <= rp1 + 3'd1;
                         end
                         hv <= refill || (hv && !pop[f]);
                         n  <= n + {3'd0, push[f]} - {3'd0, refill};
@@ -99,7 +109,7 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
                 end
                 assign head[f] = hd;
                 assign hval[f] = hv;
-                assign peek[f] = mem[rp];
+                assign peek[f] = pk;
                 assign refl[f] = refill;
                 assign cnt[f]  = n + {3'd0, hv};
             end
@@ -108,14 +118,12 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
             reg signed [YW+1:0] g_addr;
             reg        [YW+1:0] g_left;
             reg                 g_iss, g_neg, g_iss2, g_neg2;
-            reg        [RW-1:0] g_data;
             wire                g_go = (g_left != 0) && (cnt[0] + {3'd0, g_iss} + {3'd0, g_iss2} < 4'd8);
             always @(posedge clk) begin
                 g_iss  <= g_go && !rst && !start;
                 g_neg  <= g_addr[YW+1];                                 // address -1: rowend = 0
                 g_iss2 <= g_iss && !rst && !start;
                 g_neg2 <= g_neg;
-                g_data <= rowend[s];
                 if (rst) begin
                     g_left <= {(YW + 2){1'b0}};
                 end else if (start) begin
@@ -128,7 +136,7 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
                 end
             end
             assign push[0] = g_iss2;
-            assign din[0]  = {{(EW - RW){1'b0}}, g_neg2 ? {RW{1'b0}} : g_data};
+            assign din[0]  = {{(EW - RW){1'b0}}, g_neg2 ? {RW{1'b0}} : rowend[s]};
 
             // run reader: current row [lo, hi) as ptr and remaining count; the next row's bound is the
             // head of queue 0, the current row's other bound is prev
@@ -140,7 +148,7 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
             reg        [YW:0]   r_k, r_k2;
             reg                 r_last, r_last2;
             reg        [YW-1:0] r_y, r_y2;
-            reg        [2*XW-1:0] r_run;
+            wire       [2*XW-1:0] r_run = run[s];            // the run issued two cycles ago
             wire [RW-1:0] nb     = head[0][RW-1:0];
             wire          bavail = hval[0];
             wire          room   = (cnt[1] + {3'd0, r_iss} + {3'd0, r_iss2} < 4'd8);
@@ -190,7 +198,6 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
                 r_k2    <= r_k;
                 r_last2 <= r_last;
                 r_y2    <= r_y;
-                r_run   <= run[s];
             end
             assign pop[0] = (!have_prev && bavail) || form;
 

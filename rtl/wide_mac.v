@@ -105,7 +105,7 @@ module wide_mac #(
 
     // ---- stage 1: limbs (an 18-bit window per limb: bit 17 is the sign when it is the top limb)
     reg  [17:0] a_raw, b_raw;
-    integer q;
+    integer q, qk;                       // one loop variable per always block
     always @* begin
         a_raw = 18'd0;
         b_raw = 18'd0;
@@ -137,15 +137,15 @@ module wide_mac #(
     reg signed [36:0] p3;
     reg        [16:0] lim3;
     reg signed [37:0] p4;
-    reg         s2, f2, l2, z2, n2, c2, e2, s3, l3, z3, e3, s4, l4, z4, e4;
+    reg         s2, f2, l2, z2, n2, c2, e2, s3, l3, z3, e3, s4, l4, e4;
     reg [2:0]   k2, k3, k4;
     reg [TAGW-1:0] g2, g3, g4;
     reg [17*LACC-1:0] acc;
     reg [16:0]        acc_k2;
     always @* begin
         acc_k2 = 17'd0;
-        for (q = 0; q < LACC; q = q + 1)
-            if ({29'd0, k2} == q) acc_k2 = acc[17 * q +: 17];
+        for (qk = 0; qk < LACC; qk = qk + 1)
+            if ({29'd0, k2} == qk) acc_k2 = acc[17 * qk +: 17];
     end
     always @(posedge clk) begin
         s2 <= s1 && !rst;
@@ -156,18 +156,20 @@ module wide_mac #(
         {l3, z3, e3, k3, g3} <= {l2, z2, e2, k2, g2};
         s4 <= s3 && !rst;
         p4 <= {p3[36], p3} + {21'd0, lim3};
-        {l4, z4, e4, k4, g4} <= {l3, z3, e3, k3, g3};
+        {l4, e4, k4, g4} <= {l3, e3, k3, g3};
     end
 
-    // ---- stage 5: column sum, limb write; stage 6: the result, sign-extended above its top limb
+    // ---- stage 5: column sum, limb write; stage 6: the result, sign-extended above its top limb.
+    // The carry c is cleared as the first step of an op enters stage 4 (no carry in), so the loop
+    // c -> c_new -> c has no gate in front of its adder.
     reg  signed [39:0] c;
-    wire signed [39:0] c_new = (z4 ? 40'sd0 : c) + {{2{p4[37]}}, p4};
+    wire signed [39:0] c_new = c + {{2{p4[37]}}, p4};
     reg                e5;
     reg  [2:0]         k5;
     reg  [TAGW-1:0]    g5;
     reg  [17*LACC-1:0] res_n;
     reg                sgn;
-    integer m;
+    integer m, mw;                       // one loop variable per always block
     always @* begin
         sgn = 1'b0;
         for (m = 0; m < LACC; m = m + 1)
@@ -180,15 +182,11 @@ module wide_mac #(
         k5        <= k4;
         g5        <= g4;
         res_valid <= e5 && !rst;
-        if (s4) begin
-            if (l4) begin
-                for (m = 0; m < LACC; m = m + 1)
-                    if ({29'd0, k4} == m) acc[17 * m +: 17] <= c_new[16:0];
-                c <= c_new >>> 17;
-            end else begin
-                c <= c_new;
-            end
-        end
+        if (s4 && l4)
+            for (mw = 0; mw < LACC; mw = mw + 1)
+                if ({29'd0, k4} == mw) acc[17 * mw +: 17] <= c_new[16:0];
+        if (s3 && z3) c <= 40'sd0;
+        else if (s4) c <= l4 ? c_new >>> 17 : c_new;
         if (e5) begin
             res     <= res_n;
             res_tag <= g5;

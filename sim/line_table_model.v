@@ -1,6 +1,6 @@
 `default_nettype none
 // Line-table model for the test benches: rowend[] and run[] memories written through one port by the
-// test, read through ports A and B with one cycle of latency like the streaming stage's line_table.
+// test, read through ports A and B with two cycles of latency like the streaming stage's line_table.
 module line_table_model #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
@@ -24,13 +24,19 @@ module line_table_model #(
 );
     reg [$clog2(MAX_RUNS+1)-1:0] rowend [0:(1 << $clog2(MAX_H))-1];
     reg [2*$clog2(MAX_W)-1:0]    run    [0:(1 << $clog2(MAX_RUNS+1))-1];
+    reg [$clog2(MAX_RUNS+1)-1:0] rowend_a1, rowend_b1;
+    reg [2*$clog2(MAX_W)-1:0]    run_a1, run_b1;
     always @(posedge clk) begin
         if (we_row) rowend[wa_row] <= wd_row;
         if (we_run) run[wa_run] <= wd_run;
-        rowend_a <= rowend[rd_row_a];
-        rowend_b <= rowend[rd_row_b];
-        run_a    <= run[rd_run_a];
-        run_b    <= run[rd_run_b];
+        rowend_a1 <= rowend[rd_row_a];
+        rowend_b1 <= rowend[rd_row_b];
+        run_a1    <= run[rd_run_a];
+        run_b1    <= run[rd_run_b];
+        rowend_a  <= rowend_a1;
+        rowend_b  <= rowend_b1;
+        run_a     <= run_a1;
+        run_b     <= run_b1;
     end
 endmodule
 `default_nettype wire

@@ -336,7 +336,7 @@ class PostSide:
             waiting = None
             dut.desc_ready.value = 0
             n_rows = self.rows(len(self.got), desc)
-            await RisingEdge(clk)
+            await cycles(dut, 2)
             first = self.sample()
             rowend, runs = await self.read_bank(n_rows, desc["n_runs"])
             for port, (row, run) in first.items():
@@ -364,18 +364,21 @@ class PostSide:
         return out
 
     async def read_bank(self, n_rows, n_runs):
-        """Read data follows its address by one cycle."""
+        """Read data follows its address by two cycles."""
         n = max(n_rows, n_runs)
         rowend = {"a": [None] * n_rows, "b": [None] * n_rows}
         runs = {"a": [None] * n_runs, "b": [None] * n_runs}
-        prev = None
-        for s in range(n + 1):
+        pending = [None, None]       # addresses of the last two cycles, oldest first
+        for s in range(n + 2):
+            addr = None
             if s < n:
                 addr = {"a": s, "b": n - 1 - s}
                 for port, i in addr.items():
                     getattr(self.dut, "rd_row_" + port).value = i if i < n_rows else 0
                     getattr(self.dut, "rd_run_" + port).value = i if i < n_runs else 0
             await RisingEdge(self.dut.clk)
+            pending.append(addr)
+            prev = pending.pop(0)
             if prev is not None:
                 got = self.sample()
                 for port, i in prev.items():
@@ -383,7 +386,6 @@ class PostSide:
                         rowend[port][i] = got[port][0]
                     if i < n_runs:
                         runs[port][i] = got[port][1]
-            prev = addr if s < n else None
         assert rowend["a"] == rowend["b"] and runs["a"] == runs["b"], "read ports A and B disagree"
         return rowend["a"], runs["a"]
 

@@ -3,8 +3,7 @@
 // Port properties of post_engine (rtl/formal/post_engine.sby) at small parameters.
 //
 // Environment: a descriptor is held stable until taken (the guarantee of lirs_stream, checked in
-// f_lirs_stream.v); a reset lasts two cycles at least; line-table data and the record's tready are
-// free.
+// f_lirs_stream.v); resets of any length; line-table data and the record's tready are free.
 //
 // Checked: the guarantees lirs_stream assumes (a descriptor is taken only while no bank is held,
 // rd_release only while one is held, so once per descriptor); the record stream is 34-word records
@@ -83,11 +82,6 @@ module f_post_engine #(
     reg f_past = 1'b0;
     always @(posedge clk) f_past <= 1'b1;
     always @(*) if (!f_past) assume(rst);
-    // a reset lasts two cycles at least: after a one-cycle reset, rd_release and the other pulse
-    // registers that are not reset still carry what the state before the reset started
-    reg [1:0] f_rh = 2'b00;
-    always @(posedge clk) f_rh <= {f_rh[0], rst};
-    always @(*) if (f_rh == 2'b01) assume(rst);
     always @(posedge clk) if (f_past && !$past(rst) && $past(desc_valid && !desc_ready))
         assume(desc_valid && $stable({desc_frame_id, desc_flags, desc_width, desc_height, desc_n_runs, desc_m00, desc_m10,
                                      desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03,

@@ -8,6 +8,7 @@ first use for the parameter set, and returns the 34 record words of every frame.
 import subprocess
 from pathlib import Path
 
+from .buildlock import build_lock
 from .errors import LirsError
 from .fixed.params import Params
 from .fixed.vectors import replay
@@ -36,7 +37,8 @@ def runner(params=None):
     cmd = ["make", "-s", "-C", str(HLS_DIR), f"BUILD={out}", f"MAX_W={params.MAX_W}", f"MAX_H={params.MAX_H}",
            f"MAX_RUNS={params.MAX_RUNS}", f"N_LINES={params.N_LINES}"]
     try:
-        done = subprocess.run(cmd, capture_output=True, text=True)
+        with build_lock(out):
+            done = subprocess.run(cmd, capture_output=True, text=True)
     except OSError as exc:
         raise LirsError(f"cannot run make to build the HLS runner: {exc.strerror}") from None
     if done.returncode:

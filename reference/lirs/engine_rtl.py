@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+from .buildlock import build_lock
 from .errors import LirsError
 from .fixed.params import Params
 from .fixed.vectors import replay
@@ -41,12 +42,16 @@ def build_dir(params):
 def runner(params=None):
     """Path of the harness binary for params, verilated and compiled when missing or stale."""
     params = params or Params()
+    with build_lock(build_dir(params)):
+        return build(params)
+
+
+def build(params):
     out = build_dir(params)
     exe = out / "lirs_rtl"
     sources = sorted(RTL.glob("*.v")) + sorted(RTL.glob("*.vh")) + [HARNESS, ROOT / "hls" / "lirs_vectors.h"]
     if exe.exists() and exe.stat().st_mtime > max(s.stat().st_mtime for s in sources):
         return exe
-    out.mkdir(parents=True, exist_ok=True)
     defines = " ".join(f"-DLIRS_{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES"))
     cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O3", "--x-assign", "fast", "--x-initial", "fast",
            "-Wno-fatal", "--top-module", "lirs_core", f"-I{RTL}", "--Mdir", str(out), "-o", "lirs_rtl",

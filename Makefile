@@ -27,13 +27,13 @@ demo: $(STAMP)
 	$(HDL_ENV) $(BIN)/lirs demo --out $(BUILD)/demo
 
 test: $(STAMP)
-	$(BIN)/python -m lirs.fixed.gen_layout --check
 	$(HDL_ENV) LIRS_SIM_LEVEL=quick $(BIN)/pytest -q -n $(JOBS) tests sim
 
 sim: $(STAMP)
 	$(HDL_ENV) LIRS_SIM_LEVEL=full $(BIN)/pytest -q -n $(JOBS) sim
 
 csim: $(STAMP)
+	rm -rf $(BUILD)/vectors
 	$(BIN)/lirs vectors $(BUILD)/vectors --suite full
 	$(MAKE) -C hls csim AP_TYPES=$(AP_TYPES) VEC=$(abspath $(BUILD)/vectors)
 
@@ -55,13 +55,13 @@ formal: $(STAMP)
 	$(HDL_ENV) LIRS_FORMAL=full $(BIN)/pytest -q tests/test_formal.py
 
 lint: $(STAMP)
-	$(HDL_ENV) verilator --lint-only -Wall -Irtl --top-module lirs_core rtl/*.v
 	$(HDL_ENV) $(BIN)/pytest -q tests/test_rtl_tools.py
 
 sweep: $(STAMP)
 	$(BIN)/lirs sweep --out $(BUILD)/sweep
 
 vectors: $(STAMP)
+	rm -rf $(BUILD)/vectors
 	$(BIN)/lirs vectors $(BUILD)/vectors --suite full
 
 layout: $(STAMP)

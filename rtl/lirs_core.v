@@ -51,8 +51,8 @@ module lirs_core #(
     reg  [31:0] frames;
     reg         rec_end;
 
-    // FRAMES counts a record one cycle after its last word: tlast comes straight from a block RAM
-    // output, too late in the cycle for a 32-bit increment behind it
+    // FRAMES counts a record one cycle after its last word, so that no 32-bit increment sits behind
+    // the record handshake (tlast is a block RAM output where result_pack's buffer is one, e.g. iCE40)
     always @(posedge clk)
         if (rst) begin
             rec_end <= 1'b0;

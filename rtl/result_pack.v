@@ -24,8 +24,11 @@ module result_pack (
     localparam [5:0] TAIL = `LIRS_FIELD_DIRECTION_WORD;
     localparam [6:0] ROOM = 64 - NWORDS;
 
-    // distributed RAM: read into a fabric register, so tdata and tlast leave the core from a flip-flop
+    // ECP5: distributed RAM read into a fabric register, so tdata and tlast leave the core from a
+    // flip-flop, not 5.8 ns after the clock from a block RAM (iCE40 has no distributed RAM)
+`ifdef LIRS_ECP5
     (* ram_style = "distributed" *)
+`endif
     reg  [32:0] mem [0:63];              // {tlast, word}
     reg  [5:0]  wp, rp, wi;
     reg  [6:0]  n;                       // words in mem

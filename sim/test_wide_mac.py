@@ -37,7 +37,7 @@ async def mac_matches_python(dut):
     seed = random.randrange(1 << 32)
     dut._log.info(f"seed {seed}")
     rng = random.Random(seed)
-    todo = chains(rng, la_max, lb_max, lacc_max, 300 if simlib.level() == "quick" else 10000)
+    jobs = chains(rng, la_max, lb_max, lacc_max, 300 if simlib.level() == "quick" else 10000)
     got = []
 
     async def monitor():
@@ -54,7 +54,7 @@ async def mac_matches_python(dut):
     dut.rst.value = 0
     await RisingEdge(dut.clk)
     cocotb.start_soon(monitor())
-    for tag, (lacc, ops, _) in enumerate(todo):
+    for tag, (lacc, ops, _) in enumerate(jobs):
         for m, (la, lb, a, b, neg) in enumerate(ops):
             while rng.randrange(4) == 0:                 # sometimes leave a gap
                 dut.op_valid.value = 0
@@ -72,9 +72,9 @@ async def mac_matches_python(dut):
                 if ready:
                     break
     dut.op_valid.value = 0
-    while dut.idle.value != 1 or len(got) < len(todo):
+    while dut.idle.value != 1 or len(got) < len(jobs):
         await RisingEdge(dut.clk)
-    for tag, ((lacc, ops, expect), (rtag, res)) in enumerate(zip(todo, got)):
+    for tag, ((lacc, ops, expect), (rtag, res)) in enumerate(zip(jobs, got)):
         assert rtag == tag % (1 << len(dut.op_tag)), f"chain {tag}: tag {rtag}"
         assert res == expect, f"chain {tag} (lacc {lacc}, ops {ops}): {res} != {expect}"
 

@@ -44,15 +44,15 @@ def sort_scene(scene, target_deg, measure):
     gray, truth = render(scene)
     rows = []
     for obj in measure(gray):
-        row = dict(bbox=obj["bbox"], pick=obj["centroid"], status=list(obj["status"]), shape=None, pose=None,
-                   rotation=None, after=None, residual=None, true_residual=None)
+        row = dict(bbox=obj["bbox"], pick=obj["centroid"], status=list(obj["status"]), part=None, shape=None,
+                   pose=None, rotation=None, after=None, residual=None, true_residual=None)
         rows.append(row)
         i = _match(obj, truth["parts"])
         if i is None:
             row["status"].append("unmatched")
             continue
         part = scene.parts[i]
-        row["shape"] = part.shape
+        row["part"], row["shape"] = i, part.shape
         template = main_object(measure(render(_alone(scene, replace(part, angle_deg=0.0)))[0]))
         pose, period = _pose(obj, template)
         if pose is None:

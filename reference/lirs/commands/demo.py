@@ -47,7 +47,7 @@ def run(args):
         rows, _ = sort_scene(scene, args.target, measurer(engine, cfg))
         seconds = time.perf_counter() - t0
         for row in rows:
-            part = next((p for p in scene.parts if p.shape == row["shape"]), None)
+            part = None if row["part"] is None else scene.parts[row["part"]]
             if part is not None and row["pose"] is not None:
                 row["error"] = angle_diff(row["pose"], part.angle_deg % row["period"], row["period"])
             fmt = lambda v: "-" if v is None else f"{v:.3f}"

@@ -29,10 +29,6 @@ class Core:
     def write(self, name, value):
         self.ctrl.write(name, value)
 
-    def write_all(self, regs):
-        for name, value in regs.items():
-            self.write(name, value)
-
     @property
     def regs(self):
         return dict(self.ctrl.regs)

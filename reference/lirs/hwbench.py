@@ -22,7 +22,7 @@ from .errors import LirsError
 from .fixed.cases import frame_events
 from .fixed.params import Params
 from .fixed.post import unpack
-from .fixed.vectors import write_case
+from .fixed.vectors import parse_records, write_case
 
 ROOT = engine_rtl.ROOT
 OUT = ROOT / "build" / "hwbench"
@@ -47,14 +47,8 @@ def harness(name, events):
     if done.returncode or not m:
         raise LirsError(f"{cmd} failed: {(done.stderr.strip().splitlines() or ['?'])[-1]}")
     summary = dict(zip(("records", "beats", "cycles", "stalls"), map(int, m.groups()[:4])), mbeat_s=float(m[5]))
-    records, latency = [], {}
-    for line in done.stdout.splitlines():
-        f = line.split()
-        if f[0] == "record":
-            records.append(unpack([int(w, 16) for w in f[2:]]))
-        elif f[0] == "latency":
-            latency[int(f[1])] = int(f[2])
-    return cmd, summary, [(r, latency.get(i)) for i, r in enumerate(records)]
+    words, extras = parse_records(done.stdout)
+    return cmd, summary, [(unpack(w), e.get("latency_cycles")) for w, e in zip(words, extras)]
 
 
 def frame(size=420.0):

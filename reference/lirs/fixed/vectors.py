@@ -168,8 +168,14 @@ def replay(exe, events, params, what):
     if done.returncode:
         last = (done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]
         raise LirsError(f"{what} failed: {last}")
+    return parse_records(done.stdout)
+
+
+def parse_records(stdout):
+    """Record words and per-record extras ({"latency_cycles": n}) from a C++ bench's `record` and
+    `latency` lines."""
     records, extras = [], []
-    for line in done.stdout.splitlines():
+    for line in stdout.splitlines():
         f = line.split()
         if f[0] == "record":
             records.append([int(w, 16) for w in f[2:]])

@@ -41,10 +41,10 @@ csim: $(STAMP)
 bench: $(STAMP)
 	$(HDL_ENV) $(BIN)/lirs bench --engines fixed,rtl,hls --hardware --json $(BUILD)/bench.json
 
-# Yosys + nextpnr: ECP5-25F out of context, iCE40 HX8K/UP5K in a thin top, and the smallest core on the
-# HX8K; results in build/synth/summary.json and summary.md
+# Yosys + nextpnr: ECP5-25F (speed grades 6 and 8) out of context, iCE40 HX8K/UP5K in a thin top, and
+# the smallest core on the HX8K; results in build/synth/summary.json and summary.md
 synth: $(STAMP)
-	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k --target ice40-hx8k --target ice40-up5k
+	$(HDL_ENV) $(BIN)/python -m lirs.synth
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ice40-hx8k --params 16,16,2,1
 
 # ULX3S (ECP5-25F) bitstream: build/synth/ulx3s/ulx3s.bit

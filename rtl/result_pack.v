@@ -143,7 +143,11 @@ module result_pack (
         if (f_to) assert(m_axis_tvalid && f_ow == f_ti && m_axis_tlast == (f_ti == LAST) && m_axis_tdata == f_td);
     end
 
-    // a record leaves under backpressure while the next one is started
+    // a record leaves under backpressure while the next one is started (the cover task fixes the word
+    // values, which only the data properties above need, so that the solver reaches the depth quickly)
+`ifdef F_RESULT_PACK_CVR
+    always @(*) assume(rec == {(32 * NWORDS){1'b0}});
+`endif
     reg [1:0] f_nrec;
     always @(posedge clk)
         if (rst) f_nrec <= 2'd0;

@@ -101,13 +101,14 @@ def rows(summary_path=SUMMARY):
 
 
 def synth_fmax(path):
-    """[(target, MHz, command)]: the slowest clock of the ECP5 core and of the ULX3S bitstream, if built."""
+    """[(target, MHz, command)]: the slowest clock of the ECP5 core (speed grades 6 and 8) and of the ULX3S
+    bitstream, if built."""
     try:
         targets = json.loads(Path(path).read_text())["targets"]
     except (OSError, ValueError, KeyError):
         return []
     out = []
-    for name in ("ecp5-25k", "ulx3s"):
+    for name in ("ecp5-25k", "ecp5-25k-8", "ulx3s"):
         t = targets.get(name)
         if t and t["fmax_mhz"]:
             mhz = min(t["fmax_mhz"].values())

@@ -40,7 +40,8 @@ BIN = Path(sys.executable).parent
 CORE_SOURCES = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "rtl").glob("*.v"))
 THIN_TOP = "rtl/synth/lirs_synth_top.v"
 BOARD = "rtl/boards/ulx3s"
-ECP5_25K = ["--25k", "--package", "CABGA381", "--speed", "6"]
+ECP5_25K = ["--25k", "--package", "CABGA381", "--speed", "6"]     # LFE5U-25F-6 (ULX3S)
+ECP5_25K_8 = ["--25k", "--package", "CSFBGA285", "--speed", "8"]  # LFE5U-25F-8 (OrangeCrab)
 
 
 @dataclass
@@ -56,6 +57,7 @@ class Target:
 
 TARGETS = {
     "ecp5-25k": Target("ecp5", ECP5_25K, "lirs_core", 150),
+    "ecp5-25k-8": Target("ecp5", ECP5_25K_8, "lirs_core", 150),
     "ice40-hx8k": Target("ice40", ["--hx8k", "--package", "ct256"], "lirs_synth_top", 50, extra=[THIN_TOP]),
     "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 24, extra=[THIN_TOP],
                          synth_opts=" -dsp"),
@@ -63,7 +65,7 @@ TARGETS = {
     "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150),
     "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_engine", 150),
 }
-DEFAULT_TARGETS = ["ecp5-25k", "ice40-hx8k", "ice40-up5k"]
+DEFAULT_TARGETS = ["ecp5-25k", "ecp5-25k-8", "ice40-hx8k", "ice40-up5k"]
 
 # nextpnr cell types behind the four headline resources
 RESOURCE_CELLS = {

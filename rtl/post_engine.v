@@ -6,8 +6,8 @@
 // Three threads share a normalize and a CORDIC:
 //   main      central_moments (A - C, -2B, T) -> axis_angle -> line_setup (the CORDIC of line n + 1
 //             beside the products of line n) -> table_walk with run_split -> choose -> direction,
-//             on wide_mac u_mac;
-//   c21       the threshold products, Re and -Im, the isotropy test and c21, on its own wide_mac
+//             on the MAC program u_mac (mac_seq);
+//   c21       the threshold products, Re and -Im, the isotropy test and c21, on its own MAC program
 //             u_mac2, from the accept on; it normalizes and rotates once the line setup has freed
 //             the CORDIC (the main thread has priority on both units);
 //   centroid  two divisions, beside central_moments.
@@ -261,8 +261,9 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                      L_D = acc_limbs(D_W + 1), L_CN = acc_limbs(CN_W), L_K = acc_limbs(K_W),
                      L_DIR = acc_limbs(DIR_W);
 
-    reg  [4:0] pc, pc_end;
-    reg        mac_run;
+    wire [4:0] pc;
+    reg        mac_go;                            // start the program mac_pf .. mac_pl
+    reg  [4:0] mac_pf, mac_pl;
     reg  [3:0] op_a, op_b, op_tag;
     reg  [2:0] op_lacc;
     reg        op_neg, op_negq, op_first, op_last;
@@ -351,28 +352,14 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         endcase
     end
 
-    wire              mac_ready, mac_res_v, mac_idle;
+    wire              mac_res_v, mac_done, mac_free;
     wire [ACW1-1:0]   mac_res;
     wire [3:0]        mac_tag;
-    // mac_done: every issued result is written; mac_free: nothing is issued or in flight (both registered,
-    // one cycle late, and cleared by a launch)
-    reg               mac_done, mac_free;
-    // the op at pc, registered (an op lasts 3 cycles or more, so the register catches up after an issue;
-    // fresh holds the first op of a program back for the one cycle it takes)
-    reg                     fresh;
-    reg  signed [AW1-1:0]   a_q;
-    reg  signed [BW1-1:0]   b_q;
-    reg         [2:0]       la_q, lb_q, lacc_q;
-    reg                     neg_q, first_q, last_q;
-    reg         [3:0]       tag_q;
-    always @(posedge clk) begin
-        {a_q, b_q, la_q, lb_q, lacc_q} <= {a_val, b_val, op_la, op_lb, op_lacc};
-        {neg_q, first_q, last_q, tag_q} <= {op_neg ^ (op_negq & sq), op_first, op_last, op_tag};
-    end
-    wide_mac #(.LA((AW1 - 1) / 17), .LB((BW1 - 1) / 17), .LACC(LACC1), .TAGW(4)) u_mac (
-        .clk(clk), .rst(rst), .op_valid(mac_run && fresh), .op_ready(mac_ready), .op_a(a_q), .op_b(b_q),
-        .op_la(la_q), .op_lb(lb_q), .op_lacc(lacc_q), .op_neg(neg_q), .op_first(first_q), .op_last(last_q),
-        .op_tag(tag_q), .res_valid(mac_res_v), .res(mac_res), .res_tag(mac_tag), .idle(mac_idle));
+    mac_seq #(.PCW(5), .LA((AW1 - 1) / 17), .LB((BW1 - 1) / 17), .LACC(LACC1), .TAGW(4)) u_mac (
+        .clk(clk), .rst(rst), .go(mac_go), .pc_first(mac_pf), .pc_last(mac_pl), .pc(pc), .op_a(a_val),
+        .op_b(b_val), .op_la(op_la), .op_lb(op_lb), .op_lacc(op_lacc), .op_neg(op_neg ^ (op_negq & sq)),
+        .op_first(op_first), .op_last(op_last), .op_tag(op_tag), .res_valid(mac_res_v), .res(mac_res),
+        .res_tag(mac_tag), .done(mac_done), .free(mac_free));
 
     // ---------------------------------------------------------------- c21 MAC program
     localparam [3:0] U_N = 4'd0, U_M10 = 4'd1, U_M01 = 4'd2, U_P3012 = 4'd3, U_P2103 = 4'd4, U_P3202 = 4'd5,
@@ -384,8 +371,9 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
     localparam [2:0] L_THR = acc_limbs(THR_W), L_E = acc_limbs(E_W), L_S2 = acc_limbs(S2_W),
                      L_RE = acc_limbs(M3_W), L_ISO = acc_limbs(48);
 
-    reg  [3:0] pc2, pc2_end;
-    reg        mac2_run;
+    wire [3:0] pc2;
+    reg        mac2_go;                           // start the program mac2_pf .. mac2_pl
+    reg  [3:0] mac2_pf, mac2_pl;
     reg  [3:0] op2_a;
     reg  [2:0] op2_b, op2_tag, op2_lacc;
     reg        op2_neg, op2_first, op2_last;
@@ -449,24 +437,14 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         endcase
     end
 
-    wire              mac2_ready, mac2_res_v, mac2_idle;
+    wire              mac2_res_v, mac2_done, mac2_free;
     wire [ACW2-1:0]   mac2_res;
     wire [2:0]        mac2_tag;
-    reg               mac2_done;
-    reg                     fresh2;
-    reg  signed [AW2-1:0]   a2_q;
-    reg  signed [BW2-1:0]   b2_q;
-    reg         [2:0]       la2_q, lb2_q, lacc2_q, tag2_q;
-    reg                     neg2_q, first2_q, last2_q;
-    always @(posedge clk) begin
-        {a2_q, b2_q, la2_q, lb2_q, lacc2_q} <= {a2_val, b2_val, op2_la, op2_lb, op2_lacc};
-        {neg2_q, first2_q, last2_q, tag2_q} <= {op2_neg, op2_first, op2_last, op2_tag};
-    end
-    wide_mac #(.LA((AW2 - 1) / 17), .LB((BW2 - 1) / 17), .LACC(LACC2), .TAGW(3)) u_mac2 (
-        .clk(clk), .rst(rst), .op_valid(mac2_run && fresh2), .op_ready(mac2_ready), .op_a(a2_q), .op_b(b2_q),
-        .op_la(la2_q), .op_lb(lb2_q), .op_lacc(lacc2_q), .op_neg(neg2_q), .op_first(first2_q),
-        .op_last(last2_q), .op_tag(tag2_q), .res_valid(mac2_res_v), .res(mac2_res), .res_tag(mac2_tag),
-        .idle(mac2_idle));
+    mac_seq #(.PCW(4), .LA((AW2 - 1) / 17), .LB((BW2 - 1) / 17), .LACC(LACC2), .TAGW(3)) u_mac2 (
+        .clk(clk), .rst(rst), .go(mac2_go), .pc_first(mac2_pf), .pc_last(mac2_pl), .pc(pc2), .op_a(a2_val),
+        .op_b(b2_val), .op_la(op2_la), .op_lb(op2_lb), .op_lacc(op2_lacc), .op_neg(op2_neg),
+        .op_first(op2_first), .op_last(op2_last), .op_tag(op2_tag), .res_valid(mac2_res_v), .res(mac2_res),
+        .res_tag(mac2_tag), .done(mac2_done), .free(mac2_free));
 
     // ---------------------------------------------------------------- table walk and run_split
     reg                 walk_go, walked;
@@ -573,12 +551,9 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
     integer j;
     task launch(input [4:0] first, input [4:0] last);
         begin
-            pc       <= first;
-            pc_end   <= last;
-            mac_run  <= 1'b1;
-            fresh    <= 1'b0;
-            mac_done <= 1'b0;
-            mac_free <= 1'b0;
+            mac_go <= 1'b1;
+            mac_pf <= first;
+            mac_pl <= last;
         end
     endtask
 
@@ -588,14 +563,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         rd_release <= 1'b0;
         rs_load    <= {N_LINES{1'b0}};
         rp_go      <= rp_start && !rst;
-        fresh    <= 1'b1;
-        mac_done <= !mac_run && mac_idle && !mac_res_v;
-        mac_free <= !mac_run && mac_idle;
-        if (mac_run && fresh && mac_ready) begin
-            if (pc == pc_end) mac_run <= 1'b0;
-            else pc <= pc + 5'd1;
-            fresh <= 1'b0;
-        end
+        mac_go     <= 1'b0;
         if (mac_res_v)
             case (mac_tag)
                 T_R0:    r0 <= mac_res;
@@ -771,7 +739,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         endcase
         if (rst) begin                  // the pulses too: a reset must not release a bank or start a unit
             state      <= S_IDLE;
-            mac_run    <= 1'b0;
+            mac_go     <= 1'b0;
             cst        <= 3'd0;
             cdiv_go    <= 1'b0;
             walk_go    <= 1'b0;
@@ -791,22 +759,14 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
 
     task launch2(input [3:0] first, input [3:0] last);
         begin
-            pc2       <= first;
-            pc2_end   <= last;
-            mac2_run  <= 1'b1;
-            fresh2    <= 1'b0;
-            mac2_done <= 1'b0;
+            mac2_go <= 1'b1;
+            mac2_pf <= first;
+            mac2_pl <= last;
         end
     endtask
 
     always @(posedge clk) begin
-        fresh2    <= 1'b1;
-        mac2_done <= !mac2_run && mac2_idle && !mac2_res_v;
-        if (mac2_run && fresh2 && mac2_ready) begin
-            if (pc2 == pc2_end) mac2_run <= 1'b0;
-            else pc2 <= pc2 + 4'd1;
-            fresh2 <= 1'b0;
-        end
+        mac2_go <= 1'b0;
         if (mac2_res_v)
             case (mac2_tag)
                 Q_X1:    x1 <= mac2_res;
@@ -860,8 +820,8 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             end
         endcase
         if (rst) begin
-            cth      <= C_IDLE;
-            mac2_run <= 1'b0;
+            cth     <= C_IDLE;
+            mac2_go <= 1'b0;
         end
     end
 
@@ -929,7 +889,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         .m_axis_tready(m_axis_rec_tready), .m_axis_tlast(m_axis_rec_tlast));
 
     assign busy = (state != S_IDLE) || rp_busy;
-    wire unused = &{1'b0, cdiv_busy, cor_busy, cdiv_r, cdiv_q[CENT_W], xr[CENT_W:XW+16], xr[14:0], yr[CENT_W:YW+16],
+    wire unused = &{1'b0, mac2_free, cdiv_busy, cor_busy, cdiv_r, cdiv_q[CENT_W], xr[CENT_W:XW+16], xr[14:0], yr[CENT_W:YW+16],
                     yr[14:0], z_round[3:0], z2_round[4:0], x3[ACW2-1:AW2-1], no2[0]};
 endmodule
 `default_nettype wire

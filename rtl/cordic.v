@@ -53,20 +53,22 @@ module cordic (
     // Each micro-rotation takes two cycles (shift, then add): the barrel shifter and the adder do not
     // fit one 150 MHz cycle together. The shift cycle also complements the operands that are
     // subtracted, so the add cycle is one carry chain per register (a - b = a + ~b + 1, the + 1 entering
-    // through an extra low bit) with no add/subtract multiplexer behind it.
+    // through an extra low bit) with no add/subtract multiplexer behind it. The angle table is read
+    // straight into at (a registered ROM read on i) and complemented in the add cycle.
     reg               run, rot, ph;
     reg        [4:0]  i;
     reg signed [31:0] x, y, xs, ys;       // xs, ys: the shifted x, y, complemented when subtracted
     reg        [27:0] z, at;              // z mod 2^28; in rotation its sign bit is the sign of the residual
     reg               ccw;                // this step rotates counterclockwise
     wire              zero_in = (x_in == 32'sd0) && (y_in == 32'sd0);
-    reg               ccw_n;              // the next step's direction, rot ? ~z[27] : y[31], as a register
-    wire signed [31:0] y_ld   = x_in[31] ? -y_in : y_in;
+    // the step's direction, taken in the shift cycle from the registers, so that no carry chain
+    // feeds a decision in the add cycle
+    wire              ccw_n   = rot ? ~z[27] : y[31];
     wire signed [31:0] x_sh   = x >>> i;                      // arithmetic: kept apart from the XOR,
     wire signed [31:0] y_sh   = y >>> i;                      // whose unsigned operand would make it logical
     wire       [32:0] x_sum   = {x, 1'b1} + {ys, ccw};        // ccw ? x - (y >> i) : x + (y >> i)
     wire       [32:0] y_sum   = {y, 1'b1} + {xs, ~ccw};       // ccw ? y + (x >> i) : y - (x >> i)
-    wire       [28:0] z_sum   = {z, 1'b1} + {at, ccw};        // ccw ? z - atan : z + atan
+    wire       [28:0] z_sum   = {z, 1'b1} + {at ^ {28{ccw}}, ccw};   // ccw ? z - atan : z + atan
 
     always @(posedge clk) begin
         if (rst) begin
@@ -79,22 +81,20 @@ module cordic (
                 i   <= 5'd0;
                 ph  <= 1'b0;
                 if (mode) begin
-                    x     <= 32'sd1 <<< 28;
-                    y     <= 32'sd0;
-                    z     <= {z_in[26], z_in[26:0]};     // z mod 180 deg, as a signed angle in [-90, 90)
-                    ccw_n <= ~z_in[26];
-                    run   <= 1'b1;
+                    x   <= 32'sd1 <<< 28;
+                    y   <= 32'sd0;
+                    z   <= {z_in[26], z_in[26:0]};     // z mod 180 deg, as a signed angle in [-90, 90)
+                    run <= 1'b1;
                 end else if (zero_in) begin
                     x    <= 32'sd0;
                     y    <= 32'sd0;
                     z    <= 28'd0;
                     done <= 1'b1;
                 end else begin
-                    x     <= x_in[31] ? -x_in : x_in;    // pre-rotation by 180 degrees into x >= 0
-                    y     <= y_ld;
-                    z     <= x_in[31] ? 28'h8000000 : 28'd0;
-                    ccw_n <= y_ld[31];
-                    run   <= 1'b1;
+                    x   <= x_in[31] ? -x_in : x_in;    // pre-rotation by 180 degrees into x >= 0
+                    y   <= x_in[31] ? -y_in : y_in;
+                    z   <= x_in[31] ? 28'h8000000 : 28'd0;
+                    run <= 1'b1;
                 end
             end else if (run) begin
                 ph <= !ph;
@@ -102,12 +102,11 @@ module cordic (
                     xs  <= x_sh ^ {32{~ccw_n}};
                     ys  <= y_sh ^ {32{ccw_n}};
                     ccw <= ccw_n;
-                    at  <= atan_z(i) ^ {28{ccw_n}};
+                    at  <= atan_z(i);
                 end else begin
-                    x     <= x_sum[32:1];
-                    y     <= y_sum[32:1];
-                    z     <= z_sum[28:1];
-                    ccw_n <= rot ? ~z_sum[28] : y_sum[32];
+                    x   <= x_sum[32:1];
+                    y   <= y_sum[32:1];
+                    z   <= z_sum[28:1];
                     i <= i + 5'd1;
                     if (i == 5'd23) run <= 1'b0;
                 end

@@ -223,8 +223,6 @@ module frame_ctrl #(
                     last <= sof ? a_fh_two : (y == fh_m2);     // line y + 1 is line FRAME_H - 1
                     x  <= 16'd0;
                     xc <= {WC{1'b0}};
-                    y  <= sof ? 16'd1 : y_inc;
-                    yc <= sof ? {{(HC - 1){1'b0}}, 1'b1} : yc_inc;
                     if (line0) begin
                         wref_m1  <= sof ? 16'd0 : x;
                         wref_max <= ~sof & (x[15:1] == 15'h7FFF);
@@ -234,10 +232,10 @@ module frame_ctrl #(
                     if (sof) last <= a_fh_one;
                     x  <= sof ? 16'd1 : x_inc;
                     xc <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
-                    if (sof) begin
-                        y  <= 16'd0;
-                        yc <= {HC{1'b0}};
-                    end
+                end
+                if (eol | sof) begin                            // a SOF beat is line 0 (line 1 after it if eol)
+                    y  <= sof ? {15'd0, eol} : y_inc;
+                    yc <= sof ? {{(HC - 1){1'b0}}, eol} : yc_inc;
                 end
             end
         end

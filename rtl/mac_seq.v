@@ -2,10 +2,11 @@
 // A microprogram of multiply-accumulate ops on one wide_mac (one per post_engine thread).
 //
 // go (a pulse) starts the program pc_first .. pc_last. The caller decodes the op at pc (operands,
-// limbs, flags, tag); the decoded op is registered here and issued when the MAC takes it. An op
-// lasts 3 cycles or more, so the register catches up after an issue; fresh holds the first op of a
-// program back for the one cycle that takes. done: every issued result is written; free: nothing is
-// issued or in flight (both registered, and low from go on).
+// limbs, flags, tag); the decoded op is registered here and issued when the MAC takes it. pc steps
+// the cycle after an issue (adv), so that the MAC's ready does not reach the caller's decoder, and
+// fresh holds the next op back until its registers have caught up (an op of 4 cycles or more hides
+// that). done: every issued result is written; free: nothing is issued or in flight (both
+// registered, and low from go on).
 module mac_seq #(
     parameter PCW  = 5,
     parameter LA   = 6,
@@ -35,7 +36,7 @@ module mac_seq #(
     output wire                     free
 );
     reg  [PCW-1:0]          pc_end;
-    reg                     run, fresh, done_r, free_r;
+    reg                     run, adv, fresh, done_r, free_r;
     reg  signed [17*LA:0]   a_q;
     reg  signed [17*LB:0]   b_q;
     reg         [2:0]       la_q, lb_q, lacc_q;
@@ -52,23 +53,29 @@ module mac_seq #(
         .op_tag(tag_q), .res_valid(res_valid), .res(res), .res_tag(res_tag), .idle(idle));
 
     always @(posedge clk) begin
-        fresh  <= 1'b1;
+        fresh  <= !adv;
+        adv    <= 1'b0;
         done_r <= !run && idle && !res_valid;
         free_r <= !run && idle;
+        if (adv) pc <= pc + 1'b1;
         if (run && fresh && ready) begin
             if (pc == pc_end) run <= 1'b0;
-            else pc <= pc + 1'b1;
+            else adv <= 1'b1;
             fresh <= 1'b0;
         end
         if (go) begin
             pc     <= pc_first;
             pc_end <= pc_last;
             run    <= 1'b1;
+            adv    <= 1'b0;
             fresh  <= 1'b0;
             done_r <= 1'b0;
             free_r <= 1'b0;
         end
-        if (rst) run <= 1'b0;
+        if (rst) begin
+            run <= 1'b0;
+            adv <= 1'b0;
+        end
     end
     assign done = done_r && !go;
     assign free = free_r && !go;

@@ -545,7 +545,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
     wire y0_go   = cent_done && !y0_l && mac_free;
     wire m_norm  = (state == S_AXIS_W || state == S_DIR_W) && mac_done && norm_idle;   // main starts normalize
     wire m_cor   = (state == S_NORMA_W && norm_done) || state == S_LSTART ||
-                   (state == S_LROT_W && !y0_go && cor_idle && y0_l && mac_done && ln_more) ||
+                   (state == S_LROT_W && cor_idle && y0_l && mac_done && ln_more) ||
                    (state == S_CORDD_Q && cor_idle);
 
     integer j;
@@ -554,6 +554,18 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             mac_go <= 1'b1;
             mac_pf <= first;
             mac_pl <= last;
+        end
+    endtask
+    task first_line;                              // ln = 0: the line setup and the choice start here
+        begin
+            ln      <= 4'd0;
+            ln_more <= (lines > 4'd1);
+        end
+    endtask
+    task next_line;
+        begin
+            ln      <= ln + 4'd1;
+            ln_more <= (ln + 4'd2 < lines);
         end
     endtask
 
@@ -659,11 +671,10 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             end
             S_LSTART: begin                                        // line_setup: phi_1 = axis + ALPHA
                 phi   <= {1'b0, axis} + alpha;
-                ln    <= 4'd0;
-                ln_more <= (lines > 4'd1);
+                first_line;
                 state <= S_LROT_W;
             end
-            S_LROT_W: if (!y0_go && cor_idle && y0_l && mac_done) begin
+            S_LROT_W: if (cor_idle && y0_l && mac_done) begin
                 lc <= cor_s[19] ? -cor_c : cor_c;                  // the same line with S >= 0
                 ls <= cor_s[19] ? -cor_s : (cor_s == 20'sd0) ? 20'sd1 : cor_s;
                 if (ln_more) phi <= phi + alpha;                    // rotate the next line meanwhile
@@ -673,8 +684,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
             end
             S_LMAC_W: if (mac_done) begin
                 for (j = 0; j < N_LINES; j = j + 1) rs_load[j] <= ({28'd0, ln} == j);
-                ln      <= ln + 4'd1;
-                ln_more <= (ln + 4'd2 < lines);
+                next_line;
                 state   <= ln_more ? S_LROT_W : S_WALK_GO;
             end
             S_WALK_GO: if (rs_load == {N_LINES{1'b0}} && (rs_ready & used_lines) == used_lines) begin
@@ -686,8 +696,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                 rd_release <= 1'b1;
                 overlap    <= walk_ov;
                 centro     <= ({2'b00, walk_ov, 16'd0} >= csn);
-                ln         <= 4'd0;
-                ln_more    <= (lines > 4'd1);
+                first_line;
                 cs         <= 3'd0;
                 state      <= S_CHOOSE;
             end
@@ -707,8 +716,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
                 xw_s   <= s_xp + (c_sq ? s_xz : {MW10{1'b0}});
                 state  <= S_HEAD;
             end else if (ln_more) begin
-                ln      <= ln + 4'd1;
-                ln_more <= (ln + 4'd2 < lines);
+                next_line;
                 cs <= 3'd0;
             end else begin
                 state <= S_HEAD;
@@ -779,7 +787,6 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         case (cth)
             C_IDLE: if (state == S_START) begin
                 iso_f    <= 1'b0;
-                c21      <= 24'd0;
                 iso_done <= empty;
                 c21_done <= empty;
                 thr_done <= 1'b0;
@@ -877,7 +884,7 @@ module post_engine (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags,
         rec[32 * `LIRS_FIELD_AXIS_WORD + `LIRS_FIELD_AXIS_LSB +: 23]         = axis;
         rec[32 * `LIRS_FIELD_DIRECTION_WORD + `LIRS_FIELD_DIRECTION_LSB +: 24] = direction;
         rec[32 * `LIRS_FIELD_ROTATION_WORD + `LIRS_FIELD_ROTATION_LSB +: 24] = rotation;
-        rec[32 * `LIRS_FIELD_C21_WORD + `LIRS_FIELD_C21_LSB +: 24]           = c21;
+        rec[32 * `LIRS_FIELD_C21_WORD + `LIRS_FIELD_C21_LSB +: 24]           = empty ? 24'd0 : c21;
         rec[32 * `LIRS_FIELD_OVERLAP_WORD + `LIRS_FIELD_OVERLAP_LSB +: NW]   = overlap;
         rec[32 * `LIRS_FIELD_AREA_SMALL_WORD + `LIRS_FIELD_AREA_SMALL_LSB +: NW] = area_s;
         rec[32 * `LIRS_FIELD_AREA_LARGE_WORD + `LIRS_FIELD_AREA_LARGE_LSB +: NW] = area_l;

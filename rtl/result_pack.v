@@ -3,6 +3,8 @@
 // result_pack (SPEC 4.9, 6.2): writes the 34 record words (rec, word 0 in the low bits; held by the
 // caller while writing) into a 64-word buffer, one per cycle, and streams them out on AXI4-Stream with
 // tlast on the last word. Any tready pattern: the buffer's registered read is the output register.
+// A word is selected into a register (pw, pd) and written one cycle later: the 34-way selection
+// and the buffer's write port do not fit one cycle together.
 // The words from the direction on (TAIL) wait for tail_ok, so that the head of a record leaves while
 // the direction is still being computed. ready: a record can be started (writer idle, room for it).
 module result_pack (
@@ -32,14 +34,15 @@ module result_pack (
     reg  [32:0] mem [0:63];              // {tlast, word}
     reg  [5:0]  wp, rp, wi;
     reg  [6:0]  n;                       // words in mem
-    reg         wr, out_v;
-    reg  [32:0] out_d;
+    reg         wr, pw, out_v;
+    reg  [32:0] pd, out_d;
     wire        rd = (n != 7'd0) && (!out_v || m_axis_tready);
     wire        wgo = wr && (wi < TAIL || tail_ok);
 
     always @(posedge clk) begin
         if (rst) begin
             wr    <= 1'b0;
+            pw    <= 1'b0;
             wp    <= 6'd0;
             rp    <= 6'd0;
             n     <= 7'd0;
@@ -52,18 +55,20 @@ module result_pack (
                 wi <= wi + 6'd1;
                 if (wi == LAST) wr <= 1'b0;
             end
-            if (wgo) wp <= wp + 6'd1;
+            pw    <= wgo;
+            if (pw) wp <= wp + 6'd1;
             if (rd) rp <= rp + 6'd1;
-            n     <= n + {6'd0, wgo} - {6'd0, rd};
+            n     <= n + {6'd0, pw} - {6'd0, rd};
             out_v <= rd || (out_v && !m_axis_tready);
         end
-        if (wgo) mem[wp] <= {wi == LAST, rec[32 * wi +: 32]};
+        if (wgo) pd <= {wi == LAST, rec[32 * wi +: 32]};
+        if (pw) mem[wp] <= pd;
         if (rd) out_d <= mem[rp];
     end
 
-    assign ready         = !wr && (n <= ROOM);
+    assign ready         = !wr && !pw && (n <= ROOM);
     assign writing       = wr;
-    assign busy          = wr || (n != 7'd0) || out_v;
+    assign busy          = wr || pw || (n != 7'd0) || out_v;
     assign m_axis_tdata  = out_d[31:0];
     assign m_axis_tlast  = out_d[32];
     assign m_axis_tvalid = out_v;
@@ -93,14 +98,14 @@ module result_pack (
         f_mod = (v >= 2 * NWORDS) ? v - 2 * NWORDS : (v >= NWORDS) ? v - NWORDS : v;
     endfunction
 
-    // the words in flight (buffer, output register) continue the record at f_ow up to wi
+    // the words in flight (selected, buffer, output register) continue the record at f_ow up to wi
     wire [5:0] f_wnext = wr ? wi : 6'd0;      // index of the next word to be written
-    wire [7:0] f_end   = {2'd0, f_ow} + {1'b0, n} + {7'd0, out_v};
+    wire [7:0] f_end   = {2'd0, f_ow} + {1'b0, n} + {7'd0, out_v} + {7'd0, pw};
     always @(*) if (f_past && !rst) begin
-        assert(n <= 7'd64);
+        assert(n + {6'd0, pw} <= 7'd64);
         assert(wp - rp == n[5:0]);
         assert(!wr || wi <= LAST);
-        assert(!wr || n <= ROOM + {1'b0, wi});    // the record being written fits
+        assert(!wr || n + {6'd0, pw} <= ROOM + {1'b0, wi});    // the record being written fits
         assert(f_ow <= LAST);
         assert(f_mod(f_end) == {2'd0, f_wnext});
         assert(f_recs == {2'd0, wr} + (f_end >= NWORDS) + (f_end >= 2 * NWORDS));
@@ -110,21 +115,26 @@ module result_pack (
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(m_axis_tvalid && !m_axis_tready))
         assert(m_axis_tvalid && $stable(m_axis_tdata) && $stable(m_axis_tlast));
 
-    // the chosen word, written as {wi == LAST, rec word wi}, leaves unchanged as word wi of its record
+    // the chosen word, selected as {wi == LAST, rec word wi}, leaves unchanged as word wi of its record
     (* anyseq *) reg f_pick;
-    reg        f_tv, f_to;                    // the word is in mem / in the output register
+    reg        f_tp, f_tv, f_to;              // the word is in pd / in mem / in the output register
     reg [5:0]  f_ta, f_ti;
     reg [31:0] f_td;
     always @(posedge clk)
         if (rst) begin
+            f_tp <= 1'b0;
             f_tv <= 1'b0;
             f_to <= 1'b0;
         end else begin
-            if (wgo && f_pick && !f_tv && !f_to) begin
-                f_tv <= 1'b1;
-                f_ta <= wp;
+            if (wgo && f_pick && !f_tp && !f_tv && !f_to) begin
+                f_tp <= 1'b1;
                 f_ti <= wi;
                 f_td <= rec[32 * wi +: 32];
+            end
+            if (f_tp) begin
+                f_tp <= 1'b0;
+                f_tv <= 1'b1;
+                f_ta <= wp;
             end
             if (f_tv && rd && rp == f_ta) begin
                 f_tv <= 1'b0;
@@ -134,7 +144,11 @@ module result_pack (
         end
     wire [5:0] f_tpos = f_ta - rp;            // its place in the buffer, 0 = oldest
     always @(*) if (f_past && !rst) begin
-        assert(!(f_tv && f_to));
+        assert(f_tp + f_tv + f_to <= 2'd1);
+        if (f_tp) begin
+            assert(pw && pd == {f_ti == LAST, f_td} && f_ti <= LAST);
+            assert(f_mod({2'd0, f_ow} + {7'd0, out_v} + {1'b0, n}) == {2'd0, f_ti});
+        end
         if (f_tv) begin
             assert({1'b0, f_tpos} < n && f_ti <= LAST);
             assert(mem[f_ta] == {f_ti == LAST, f_td});

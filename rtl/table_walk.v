@@ -143,6 +143,8 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
             reg                 have_prev, act, fdone;
             reg        [RW-1:0] prev, ptr, rem;
             reg        [YW:0]   rows_left, k;
+            reg                 rem_z, rem_1, rows_z;   // rem == 0, rem == 1, rows_left == 0, registered
+                                                        // so that the issue and row decisions are short
             reg signed [YW+1:0] y;
             reg                 r_iss, r_feed, r_step, r_iss2, r_feed2, r_step2;
             reg        [YW:0]   r_k, r_k2;
@@ -150,18 +152,20 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
             reg        [YW-1:0] r_y, r_y2;
             wire       [2*XW-1:0] r_run = run[s];            // the run issued two cycles ago
             wire [RW-1:0] nb     = head[0][RW-1:0];
+            wire [RW-1:0] rem_f  = (s == 0) ? prev - nb : nb - prev;    // the next row's run count
             wire          bavail = hval[0];
             wire          room   = (cnt[1] + {3'd0, r_iss} + {3'd0, r_iss2} < 4'd8);
-            wire          issue  = act && (rem != 0) && room;
-            wire          finish = act && ((rem == 0) || (issue && rem == 1));
-            wire          form   = have_prev && (!act || finish) && (rows_left != 0) && bavail;
-            wire          step   = finish && (rows_left != 0);
+            wire          issue  = act && !rem_z && room;
+            wire          finish = act && (rem_z || (issue && rem_1));
+            wire          form   = have_prev && (!act || finish) && !rows_z && bavail;
+            wire          step   = finish && !rows_z;
             always @(posedge clk) begin
                 if (rst || start) begin
                     have_prev <= 1'b0;
                     act       <= 1'b0;
                     fdone     <= rst || (s == 1 && b_rows == 0);
                     rows_left <= rst ? {(YW + 1){1'b0}} : (s == 0) ? a_rows : b_rows;
+                    rows_z    <= rst || ((s == 0) ? a_rows : b_rows) == {(YW + 1){1'b0}};
                     k         <= {(YW + 1){1'b1}};
                     y         <= (s == 0) ? {2'b00, a_row} + 1'b1 : {2'b00, b_row} - 1'b1;
                 end else begin
@@ -170,21 +174,26 @@ module table_walk (clk, rst, start, a_row, a_rows, b_row, b_rows, self_pair, cx2
                         prev      <= nb;
                     end
                     if (issue) begin
-                        ptr <= (s == 0) ? ptr + 1'b1 : ptr - 1'b1;
-                        rem <= rem - 1'b1;
+                        ptr   <= (s == 0) ? ptr + 1'b1 : ptr - 1'b1;
+                        rem   <= rem - 1'b1;
+                        rem_z <= rem_1;
+                        rem_1 <= rem == 2;
                     end
                     if (form) begin
                         act       <= 1'b1;
                         prev      <= nb;
-                        rem       <= (s == 0) ? prev - nb : nb - prev;
+                        rem       <= rem_f;
+                        rem_z     <= rem_f == 0;
+                        rem_1     <= rem_f == 1;
                         ptr       <= (s == 0) ? nb : nb - 1'b1;
                         rows_left <= rows_left - 1'b1;
+                        rows_z    <= rows_left == 1;
                         k         <= k + 1'b1;
                         y         <= (s == 0) ? y - 1'b1 : y + 1'b1;
                     end else if (finish) begin
                         act <= 1'b0;
                     end
-                    if (finish && rows_left == 0) fdone <= 1'b1;
+                    if (finish && rows_z) fdone <= 1'b1;
                 end
                 r_iss   <= issue && !rst && !start;
                 r_feed  <= issue && !(s == 1 && self_pair && k == 0);

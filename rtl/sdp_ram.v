@@ -5,10 +5,12 @@
 // register, so an ECP5 build (LIRS_ECP5) instantiates the DP16KD tiles (up to 16384 words); other
 // targets and simulation infer the RAM and keep the data register in fabric.
 // A read of a word while it is written has undefined data on the ECP5 tiles (the line table never
-// uses such a read: the post-frame stage reads the other bank).
+// uses such a read: the post-frame stage reads the other bank). INIT is the initial content, word 0 in
+// the least significant bits (the post-frame engine's program and constants).
 module sdp_ram #(
     parameter DEPTH = 1024,
-    parameter DW    = 18
+    parameter DW    = 18,
+    parameter [DEPTH*DW-1:0] INIT = 0
 ) (
     input  wire                     clk,
     input  wire                     we,
@@ -32,6 +34,18 @@ module sdp_ram #(
                             (DEPTH <= 8192) ? 2 : 1;
             localparam AB = (WM == 18) ? 10 : (WM == 9) ? 11 : (WM == 4) ? 12 : (WM == 2) ? 13 : 14;
             localparam NT = (DW + WM - 1) / WM;
+            // INITVAL_<row> of tile t: words 16 row .. 16 row + 15 in 20-bit slots (content only in the
+            // 1024 x 18 mode, which is what initialised memories use)
+            function [319:0] initval(input integer t, input integer row);
+                integer w, k;
+                begin
+                    initval = 320'd0;
+                    for (w = 0; w < 16; w = w + 1)
+                        for (k = 0; k < 18; k = k + 1)
+                            if (WM == 18 && row * 16 + w < DEPTH && t * 18 + k < DW)
+                                initval[w * 20 + k] = INIT[(row * 16 + w) * DW + t * 18 + k];
+                end
+            endfunction
             wire [NT*WM-1:0] wd = {{WM{1'b0}}, wdata};                     // zero-padded to NT tiles
             wire [13:0] wa = ({14'd0, waddr} << (14 - AB)) | ((WM == 18) ? 14'd3 : 14'd0);
             wire [13:0] ra = {14'd0, raddr} << (14 - AB);
@@ -40,7 +54,29 @@ module sdp_ram #(
             for (t = 0; t < NT; t = t + 1) begin : tile
                 wire [17:0] di = {18'd0, wd[t*WM +: WM]};
                 DP16KD #(.DATA_WIDTH_A(WM), .DATA_WIDTH_B(WM), .REGMODE_A("NOREG"), .REGMODE_B("OUTREG"),
-                         .WRITEMODE_A("NORMAL"), .WRITEMODE_B("NORMAL")) ram (
+                         .WRITEMODE_A("NORMAL"), .WRITEMODE_B("NORMAL"),
+                         .INITVAL_00(initval(t, 0)), .INITVAL_01(initval(t, 1)), .INITVAL_02(initval(t, 2)),
+                         .INITVAL_03(initval(t, 3)), .INITVAL_04(initval(t, 4)), .INITVAL_05(initval(t, 5)),
+                         .INITVAL_06(initval(t, 6)), .INITVAL_07(initval(t, 7)), .INITVAL_08(initval(t, 8)),
+                         .INITVAL_09(initval(t, 9)), .INITVAL_0A(initval(t, 10)), .INITVAL_0B(initval(t, 11)),
+                         .INITVAL_0C(initval(t, 12)), .INITVAL_0D(initval(t, 13)), .INITVAL_0E(initval(t, 14)),
+                         .INITVAL_0F(initval(t, 15)), .INITVAL_10(initval(t, 16)), .INITVAL_11(initval(t, 17)),
+                         .INITVAL_12(initval(t, 18)), .INITVAL_13(initval(t, 19)), .INITVAL_14(initval(t, 20)),
+                         .INITVAL_15(initval(t, 21)), .INITVAL_16(initval(t, 22)), .INITVAL_17(initval(t, 23)),
+                         .INITVAL_18(initval(t, 24)), .INITVAL_19(initval(t, 25)), .INITVAL_1A(initval(t, 26)),
+                         .INITVAL_1B(initval(t, 27)), .INITVAL_1C(initval(t, 28)), .INITVAL_1D(initval(t, 29)),
+                         .INITVAL_1E(initval(t, 30)), .INITVAL_1F(initval(t, 31)), .INITVAL_20(initval(t, 32)),
+                         .INITVAL_21(initval(t, 33)), .INITVAL_22(initval(t, 34)), .INITVAL_23(initval(t, 35)),
+                         .INITVAL_24(initval(t, 36)), .INITVAL_25(initval(t, 37)), .INITVAL_26(initval(t, 38)),
+                         .INITVAL_27(initval(t, 39)), .INITVAL_28(initval(t, 40)), .INITVAL_29(initval(t, 41)),
+                         .INITVAL_2A(initval(t, 42)), .INITVAL_2B(initval(t, 43)), .INITVAL_2C(initval(t, 44)),
+                         .INITVAL_2D(initval(t, 45)), .INITVAL_2E(initval(t, 46)), .INITVAL_2F(initval(t, 47)),
+                         .INITVAL_30(initval(t, 48)), .INITVAL_31(initval(t, 49)), .INITVAL_32(initval(t, 50)),
+                         .INITVAL_33(initval(t, 51)), .INITVAL_34(initval(t, 52)), .INITVAL_35(initval(t, 53)),
+                         .INITVAL_36(initval(t, 54)), .INITVAL_37(initval(t, 55)), .INITVAL_38(initval(t, 56)),
+                         .INITVAL_39(initval(t, 57)), .INITVAL_3A(initval(t, 58)), .INITVAL_3B(initval(t, 59)),
+                         .INITVAL_3C(initval(t, 60)), .INITVAL_3D(initval(t, 61)), .INITVAL_3E(initval(t, 62)),
+                         .INITVAL_3F(initval(t, 63))) ram (
                     .CLKA(clk), .CEA(1'b1), .OCEA(1'b1), .WEA(we), .RSTA(1'b0),
                     .CSA0(1'b0), .CSA1(1'b0), .CSA2(1'b0),
                     .ADA0(wa[0]), .ADA1(wa[1]), .ADA2(wa[2]), .ADA3(wa[3]), .ADA4(wa[4]), .ADA5(wa[5]),
@@ -70,6 +106,10 @@ module sdp_ram #(
         end else begin : inf
             reg [DW-1:0] mem [0:DEPTH-1];
             reg [DW-1:0] q, q2;
+            integer k;
+            initial
+                for (k = 0; k < DEPTH; k = k + 1)
+                    mem[k] = INIT[k*DW +: DW];
             always @(posedge clk) begin
                 if (we) mem[waddr] <= wdata;
                 q  <= mem[raddr];

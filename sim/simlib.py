@@ -33,7 +33,7 @@ def run(toplevel, sources, parameters=None, test_module=None, extra_env=None, ta
     os.environ["MAKEFLAGS"] = MAKEFLAGS          # the runner's make of the verilated model reads it
     runner.build(
         sources=[RTL / s for s in sources],
-        includes=[RTL],
+        includes=[RTL, RTL / "post"],
         hdl_toplevel=toplevel,
         parameters=parameters,
         build_dir=build_dir,

@@ -1,15 +1,20 @@
-"""Generate the register map, flags and record layout for Python, C++ and Verilog from layout.toml.
+"""Generate the interface and the widths of the contract for Python, C++ and Verilog.
 
     python -m lirs.fixed.gen_layout [--check]
 
-writes lirs/fixed/layout.py, hls/lirs_layout.h and rtl/lirs_layout.vh; --check only reports
-whether they are up to date (exit 1 if not).
+From layout.toml (register map, flags, record layout): lirs/fixed/layout.py, hls/lirs_layout.h and
+rtl/lirs_layout.vh. From params.py (parameter ranges, contract constants, the widths of SPEC section 2):
+hls/lirs_widths.h, rtl/lirs_widths.vh and rtl/lirs_check_params.v. --check only reports whether they are
+up to date (exit 1 if not).
 """
 
 import argparse
+import ast
 import sys
 import tomllib
 from pathlib import Path
+
+from .params import CONSTANTS, RANGES, WIDTHS
 
 HERE = Path(__file__).resolve().parent
 SOURCE = HERE / "layout.toml"
@@ -70,11 +75,82 @@ def header(spec, lang):
     return "\n".join(lines)
 
 
+WIDTHS_HEADER = "Generated from reference/lirs/fixed/params.py by lirs.fixed.gen_layout; do not edit."
+# the width table's functions in each language (max takes any number of arguments)
+FUNCS = {"c": {"clog2": "clog2", "bitlen": "bitlen"}, "verilog": {"clog2": "$clog2", "bitlen": None}}
+
+
+def expression(expr, lang):
+    """A width expression of params.WIDTHS in C++ or Verilog syntax."""
+    def emit(node):
+        if isinstance(node, ast.BinOp):
+            op = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*"}[type(node.op)]
+            return f"{emit(node.left)} {op} {emit(node.right)}"
+        if isinstance(node, ast.Name):
+            return node.id
+        if isinstance(node, ast.Constant):
+            return str(node.value)
+        name, args = node.func.id, [emit(a) for a in node.args]
+        if name == "max":
+            out = args[0]
+            for a in args[1:]:
+                out = f"{'imax' if lang == 'c' else 'lirs_max'}({out}, {a})"
+            return out
+        if name == "bitlen" and lang == "verilog":
+            return f"$clog2({args[0]} + 1)"
+        return f"{FUNCS[lang][name]}({args[0]})"
+    return emit(ast.parse(expr, mode="eval").body)
+
+
+def widths_c():
+    lines = [f"// {WIDTHS_HEADER}", "// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES.",
+             "#ifndef LIRS_WIDTHS_H", "#define LIRS_WIDTHS_H", ""]
+    lines += [f'static_assert({lo} <= {n} && {n} <= {hi}, "{n} must lie in {lo}..{hi}");' for n, lo, hi in RANGES]
+    lines += ["", "// contract constants (SPEC section 1)"]
+    lines += [f"constexpr int {n} = {v};" for n, v in CONSTANTS.items()]
+    lines += ["", "// SPEC section 2"]
+    lines += [f"constexpr int {n} = {expression(e, 'c')};" for n, e in WIDTHS]
+    return "\n".join(lines + ["", "#endif", ""])
+
+
+def widths_verilog():
+    lines = [f"// {WIDTHS_HEADER}",
+             "// Include inside a module with the parameters MAX_W, MAX_H and MAX_RUNS (their ranges are checked by",
+             "// lirs_check_params): the contract constants and every width of SPEC section 2.",
+             "/* verilator lint_off UNUSEDPARAM */",
+             "function integer lirs_max(input integer a, input integer b);",
+             "    lirs_max = (a > b) ? a : b;",
+             "endfunction"]
+    lines += [f"localparam {n} = {v};" for n, v in CONSTANTS.items()]
+    lines += [f"localparam {n} = {expression(e, 'verilog')};" for n, e in WIDTHS]
+    return "\n".join(lines + ["/* verilator lint_on UNUSEDPARAM */", ""])
+
+
+def check_params_verilog():
+    lines = [f"// {WIDTHS_HEADER}", "`default_nettype none",
+             "// The parameter ranges of SPEC section 1, checked at elaboration: every module with these parameters",
+             "// instantiates it. Tools with elaboration tasks stop on $error; older ones (Icarus 11) on the",
+             "// missing module lirs_invalid_parameter.",
+             "module lirs_check_params #(",
+             ",\n".join(f"    parameter {n} = {hi}" for n, _, hi in RANGES), ") ();", "    generate"]
+    for n, lo, hi in RANGES:
+        lines += [f"        if ({n} < {lo} || {n} > {hi}) begin : g_bad_{n.lower()}",
+                  "`ifndef __ICARUS__",
+                  f'            $error("%m: {n} = %0d lies outside {lo}..{hi}", {n});',
+                  "`endif",
+                  "            lirs_invalid_parameter u_stop ();",
+                  "        end"]
+    return "\n".join(lines + ["    endgenerate", "endmodule", "`default_nettype wire", ""])
+
+
 def outputs(spec):
     return {
         HERE / "layout.py": python_module(spec),
         REPO / "hls" / "lirs_layout.h": header(spec, "c"),
         REPO / "rtl" / "lirs_layout.vh": header(spec, "verilog"),
+        REPO / "hls" / "lirs_widths.h": widths_c(),
+        REPO / "rtl" / "lirs_widths.vh": widths_verilog(),
+        REPO / "rtl" / "lirs_check_params.v": check_params_verilog(),
     }
 
 

@@ -1,6 +1,7 @@
 """Core parameters, contract constants and every derived integer width (SPEC.md, sections 1 and 2)."""
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 from ..errors import LirsError
 
@@ -27,6 +28,40 @@ def clog2(n):
     return max(1, (n - 1).bit_length())
 
 
+def bitlen(n):
+    """Bits of a non-negative integer (bitlen(0) = 0)."""
+    return n.bit_length()
+
+
+def _moment_widths():
+    """MW(p,q) = (p+1) XW + (q+1) YW + 1 for p + q <= 3: m_pq < S_p(W) S_q(H) <= 2^((p+1)XW + (q+1)YW)."""
+    def term(k, v):
+        return v if k == 1 else f"{k} * {v}"
+    return [(f"MW{p}{q}", f"{term(p + 1, 'XW')} + {term(q + 1, 'YW')} + 1") for p in range(4) for q in range(4 - p)]
+
+
+# SPEC section 2, the one source of every derived width: name -> expression of the parameters and the
+# contract constants, in the order they may refer to each other. Python evaluates it (Params), and
+# python -m lirs.fixed.gen_layout writes it into rtl/lirs_widths.vh and hls/lirs_widths.h.
+WIDTHS = [
+    ("XW", "clog2(MAX_W)"),                              # x < 2^XW
+    ("YW", "clog2(MAX_H)"),                              # y < 2^YW
+    ("RW", "bitlen(MAX_RUNS)"),                          # run counts 0..MAX_RUNS
+    ("NW", "XW + YW + 1"),                               # N = m00 <= MAX_W * MAX_H <= 2^(XW+YW)
+    *_moment_widths(),
+    ("SW0", "XW + 1"), ("SW1", "2 * XW + 1"), ("SW2", "3 * XW + 1"), ("SW3", "4 * XW + 1"),   # row sums s_p
+    ("M2_W", "NW + max(MW20, MW11, MW02) + 2"),          # A, B, C, T signed: products < 2^(NW+MW), T adds a bit
+    ("M3_W", "2 * NW + max(MW30, MW21, MW12, MW03) + 5"),  # Re, Im signed: coefficients sum to 14
+    ("D_W", "NW + LINE_W - 1"),                          # D = S N
+    ("K_W", "LINE_W + max(NW + YW, MW10) + 1"),          # K_y signed: |S m10| + |C| N MAX_H
+    ("Q_W", "LINE_W + max(XW, YW) + 1"),                 # q_y signed: |K/D| <= MAX_W + 2^19 MAX_H
+    ("DIR_W", "NW + max(MW10, MW01) + 2"),               # dx, dy signed: N X_s, N_s m10 < 2^(NW+MW10)
+    ("CENT_W", "max(XW, YW) + CENT_FRAC"),               # xc < MAX_W 2^16
+]
+CONSTANTS = {"ANGLE_W": ANGLE_W, "Z_W": Z_W, "CORDIC_W": CORDIC_W, "CORDIC_ITERS": CORDIC_ITERS,
+             "NORM_BITS": NORM_BITS, "LINE_W": LINE_W, "CENT_FRAC": CENT_FRAC, "Q_FRAC": Q_FRAC}
+
+
 @dataclass(frozen=True)
 class Params:
     MAX_W: int = 2048
@@ -36,83 +71,42 @@ class Params:
 
     def __post_init__(self):
         # The same checks run at elaboration in rtl/ and as static_asserts in hls/.
-        if not (16 <= self.MAX_W <= 4096 and 16 <= self.MAX_H <= 4096):
-            raise LirsError("MAX_W and MAX_H must lie in 16..4096")
-        if not 2 <= self.MAX_RUNS <= 65535:
-            raise LirsError("MAX_RUNS must lie in 2..65535")
-        if not 1 <= self.N_LINES <= 8:
-            raise LirsError("N_LINES must lie in 1..8")
-
-    @property
-    def XW(self):
-        return clog2(self.MAX_W)
-
-    @property
-    def YW(self):
-        return clog2(self.MAX_H)
-
-    @property
-    def RW(self):
-        """Run-index width: counts 0..MAX_RUNS."""
-        return self.MAX_RUNS.bit_length()
-
-    @property
-    def NW(self):
-        """Pixel count N = m00 <= MAX_W * MAX_H."""
-        return self.XW + self.YW + 1
-
-    def MW(self, p, q):
-        """Raw moment m_pq < MAX_W^(p+1) MAX_H^(q+1) / ((p+1)(q+1)) <= 2^((p+1)XW + (q+1)YW)."""
-        return (p + 1) * self.XW + (q + 1) * self.YW + 1
-
-    def SW(self, p):
-        """Row sum s_p = sum of x^p over one line."""
-        return (p + 1) * self.XW + 1
-
-    @property
-    def M2_W(self):
-        """A, B, C (scaled central second moments) and T = A + C, signed."""
-        return self.NW + max(self.MW(2, 0), self.MW(1, 1), self.MW(0, 2)) + 2
-
-    @property
-    def M3_W(self):
-        """Re, Im (N^2 times the c21 components), signed."""
-        return 2 * self.NW + max(self.MW(3, 0), self.MW(2, 1), self.MW(1, 2), self.MW(0, 3)) + 5
-
-    @property
-    def D_W(self):
-        """D = S * N, unsigned."""
-        return self.NW + LINE_W - 1
-
-    @property
-    def K_W(self):
-        """K_y = S*m10 + C*(m01 - N*y), signed."""
-        return LINE_W + max(self.NW + self.YW, self.MW(1, 0)) + 1
-
-    @property
-    def Q_W(self):
-        """q_y = floor(K_y / D), signed: |q| <= 2^(LINE_W-1) * MAX_H + MAX_W."""
-        return LINE_W + max(self.XW, self.YW) + 1
-
-    @property
-    def DIR_W(self):
-        """Direction vector components N*X_s - N_s*m10, signed."""
-        return self.NW + max(self.MW(1, 0), self.MW(0, 1)) + 2
-
-    @property
-    def CENT_W(self):
-        return max(self.XW, self.YW) + CENT_FRAC
+        for name, lo, hi in RANGES:
+            if not lo <= getattr(self, name) <= hi:
+                raise LirsError(f"{name} = {getattr(self, name)} must lie in {lo}..{hi}")
 
     def widths(self):
-        """Every stated width, by name (used by the width checks and printed into SPEC tables)."""
-        w = {"x": self.XW, "y": self.YW, "run_index": self.RW, "N": self.NW,
-             "A,B,C,T": self.M2_W, "Re,Im": self.M3_W, "D": self.D_W, "K": self.K_W, "q": self.Q_W,
-             "dir": self.DIR_W, "centroid": self.CENT_W}
-        for p in range(4):
-            w[f"s{p}"] = self.SW(p)
-            for q in range(4 - p):
-                w[f"m{p}{q}"] = self.MW(p, q)
-        return w
+        """Every width of SPEC section 2, by name."""
+        return _widths(self.MAX_W, self.MAX_H, self.MAX_RUNS)
+
+    def __getattr__(self, name):                         # p.NW, p.M2_W, ...: the table's widths
+        if name.isupper():
+            w = self.widths()
+            if name in w:
+                return w[name]
+        raise AttributeError(name)
+
+    def MW(self, p, q):
+        return getattr(self, f"MW{p}{q}")
+
+    def SW(self, p):
+        return getattr(self, f"SW{p}")
+
+
+@lru_cache(maxsize=None)
+def _widths(max_w, max_h, max_runs):
+    env = {"clog2": clog2, "bitlen": bitlen, "max": max, **CONSTANTS, "MAX_W": max_w, "MAX_H": max_h,
+           "MAX_RUNS": max_runs}
+    out = {}
+    for name, expr in WIDTHS:                            # table order: a width may use the ones before it
+        out[name] = env[name] = eval(expr, {"__builtins__": {}}, env)
+    return out
+
+
+# Parameter ranges (SPEC section 1), checked at elaboration in rtl/ and by static_assert in hls/.
+RANGES = [("MAX_W", 16, 4096), ("MAX_H", 16, 4096), ("MAX_RUNS", 2, 65535), ("N_LINES", 1, 8)]
+# The largest parameter set: the post-frame program is sized for it, so one program serves every set.
+LARGEST = {name: hi for name, _, hi in RANGES}
 
 
 def check_width(name, value, width, signed=False):

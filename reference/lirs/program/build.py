@@ -1,0 +1,63 @@
+"""The post-frame program of the repository and the Verilog files generated from it."""
+
+from functools import lru_cache
+from pathlib import Path
+
+from . import isa, ports
+from .compiler import compile_listing
+
+REPO = Path(__file__).resolve().parents[3]
+POST = REPO / "rtl" / "post"
+LISTING = POST / "post_frame.lst"
+HEADER = "Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit."
+PROG_DEPTH = 512                 # program ROM words
+REGS_DEPTH = 1024                # register-file limbs
+
+
+@lru_cache(maxsize=None)
+def program():
+    return compile_listing(LISTING)
+
+
+def hex_vector(words, width):
+    """Verilog literal of the concatenation, word 0 in the least significant bits."""
+    value = 0
+    for i, w in enumerate(words):
+        value |= w << (i * width)
+    return f"{len(words) * width}'h{value:0{(len(words) * width + 3) // 4}x}"
+
+
+def prog_vh(prog):
+    if len(prog.words) > PROG_DEPTH or len(prog.regs_init) > REGS_DEPTH:
+        raise SystemExit(f"program of {len(prog.words)} words and {len(prog.regs_init)} limbs does not fit "
+                         f"{PROG_DEPTH} and {REGS_DEPTH}")
+    words = prog.words + [0] * (PROG_DEPTH - len(prog.words))
+    regs = prog.regs_init + [0] * (REGS_DEPTH - len(prog.regs_init))
+    return "\n".join([
+        f"// {HEADER}",
+        f"// {len(prog.words)} instructions of {isa.WORD_W} bits, {len(prog.regs_init)} register-file limbs.",
+        f"localparam POST_PROG_DEPTH = {PROG_DEPTH};",
+        f"localparam POST_REGS_DEPTH = {REGS_DEPTH};",
+        f"localparam POST_PW = {isa.WORD_W};",
+        f"localparam [POST_PROG_DEPTH*POST_PW-1:0] POST_PROG = {hex_vector(words, isa.WORD_W)};",
+        f"localparam [POST_REGS_DEPTH*16-1:0] POST_REGS = {hex_vector(regs, 16)};",
+        ""])
+
+
+def ports_vh():
+    lines = [f"// {HEADER}", "// Port addresses of the post-frame engine (lirs/program/ports.py): limbs of 16 bits.",
+             "/* verilator lint_off UNUSEDPARAM */"]
+    for title, spaces in (("IN", ports.INPUTS), ("OUT", ports.OUTPUTS)):
+        for space, fields in spaces.items():
+            for name, (addr, limbs, width, _) in fields.items():
+                key = f"P{title}_{space.upper()}_{name.upper()}"
+                lines.append(f"localparam {key} = {addr}, {key}_LIMBS = {limbs};  // {width} bits")
+    lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS};", f"localparam PIN_WALK_BASE = {ports.WALK_OUT_BASE};",
+              f"localparam PIN_WALK_LIMBS = {ports.WALK_OUT_LIMBS};", f"localparam POUT_REC_HALVES = {ports.REC_HALVES};",
+              f"localparam POUT_WALK_BASE = {ports.WALK_IN_BASE};", f"localparam POUT_WALK_LIMBS = {ports.WALK_IN_LIMBS};",
+              "/* verilator lint_on UNUSEDPARAM */", ""]
+    return "\n".join(lines)
+
+
+def outputs(prog):
+    return {POST / "post_frame_prog.vh": prog_vh(prog), POST / "post_ports.vh": ports_vh()}

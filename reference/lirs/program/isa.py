@@ -1,0 +1,105 @@
+"""The instruction set of the post-frame engine (rtl/post/post_seq.v) and its encoding.
+
+The engine keeps every value in a register file of 16-bit limbs (little-endian, two's complement for
+signed values) and executes one instruction at a time, one limb per cycle. An operand is a base address
+with a limb count and a signedness; limbs above its count read as its sign (signed) or 0 (unsigned), so
+operands and results of different sizes mix freely. Results are taken modulo 2^(16 n) for the n limbs of
+the destination; the compiler sizes every destination so that nothing is lost.
+
+    op      semantics (A, B: the operands as integers; D: n limbs at d)
+    ADD     D = A + B
+    SUB     D = A - B
+    AND     D = A & B
+    OR      D = A | B
+    MUL     D = A * B                    (n <= na + nb)
+    SHIFT   D = A >> s if s >= 0 else A << -s, s = the immediate, or B if FLAG_REG_SHIFT
+    BITLEN  D = bitlen(A mod 2^(16 na))
+    CMP     flags of A - B in n limbs, no write
+    IN      D = n limbs of the input ports from address a
+    OUT     n limbs of A to the output ports from address d
+    IDX     idx = A mod 2^ADDR_W (operands flagged indexed use address + idx)
+    BR      if cond(flags): pc = d
+    CALL    push pc + 1; pc = d
+    RET     pc = pop
+    EV      event a (SPEC section 4's hand-offs, see EVENTS)
+
+ADD, SUB, AND, OR, MUL, SHIFT, BITLEN and CMP set the flags N (bit 16 n - 1 of the result) and Z
+(result = 0).
+"""
+
+from dataclasses import dataclass
+
+LIMB = 16
+ADDR_W = 10                    # register-file and port addresses
+MAX_LIMBS = 8                  # 128-bit values at most
+CALL_DEPTH = 4
+
+OPS = ("ADD", "SUB", "AND", "OR", "MUL", "SHIFT", "BITLEN", "CMP", "IN", "OUT", "IDX", "BR", "CALL", "RET", "EV")
+OPCODE = {name: i for i, name in enumerate(OPS)}
+ALU_OPS = ("ADD", "SUB", "AND", "OR", "MUL", "SHIFT", "BITLEN", "CMP")
+
+# branch conditions on the flags N and Z
+CONDS = ("always", "lt", "ge", "eq", "ne", "le", "gt")
+COND = {name: i for i, name in enumerate(CONDS)}
+
+# events: what the engine hands over to the rest of the core
+EVENTS = (
+    "take_frame",        # wait for the descriptor of a closed frame; its fields become the input ports
+    "free_descriptor",   # the descriptor is read: the streaming stage may close the next frame into it
+    "walk_overlap",      # table_walk pass with the centrosymmetry overlap and the split of one line; wait
+    "walk_split",        # table_walk pass with the split of one line only; wait
+    "release_table",     # the line-table bank of the frame is free
+    "send_record",       # the record buffer is complete: result_pack sends it (waits for a free buffer)
+)
+EVENT = {name: i for i, name in enumerate(EVENTS)}
+
+# instruction word: (field, bits) from the least significant bit up
+FIELDS = (("op", 4), ("d", ADDR_W), ("a", ADDR_W), ("b", ADDR_W), ("n", 3), ("na", 3), ("nb", 3),
+          ("sa", 1), ("sb", 1), ("xd", 1), ("xa", 1), ("xb", 1), ("rs", 1))
+WORD_W = sum(w for _, w in FIELDS)
+
+
+@dataclass(frozen=True)
+class Instr:
+    """One instruction. n, na, nb are limb counts 1..MAX_LIMBS; for SHIFT without rs, b is the signed
+    shift; for BR, n is the condition; xd, xa, xb mark indexed operands; rs: SHIFT by B."""
+    op: str
+    d: int = 0
+    a: int = 0
+    b: int = 0
+    n: int = 1
+    na: int = 1
+    nb: int = 1
+    sa: int = 0
+    sb: int = 0
+    xd: int = 0
+    xa: int = 0
+    xb: int = 0
+    rs: int = 0
+    note: str = ""             # listing line, for the program dump
+
+    def encode(self):
+        vals = dict(op=OPCODE[self.op], d=self.d, a=self.a, b=self.b & ((1 << ADDR_W) - 1),
+                    n=(self.n if self.op == "BR" else self.n - 1), na=self.na - 1, nb=self.nb - 1,
+                    sa=self.sa, sb=self.sb, xd=self.xd, xa=self.xa, xb=self.xb, rs=self.rs)
+        word, pos = 0, 0
+        for name, width in FIELDS:
+            v = vals[name]
+            if not 0 <= v < (1 << width):
+                raise ValueError(f"{self}: field {name} = {v} does not fit {width} bits")
+            word |= v << pos
+            pos += width
+        return word
+
+
+def decode(word):
+    vals, pos = {}, 0
+    for name, width in FIELDS:
+        vals[name] = (word >> pos) & ((1 << width) - 1)
+        pos += width
+    op = OPS[vals["op"]]
+    b = vals["b"]
+    if op == "SHIFT" and not vals["rs"] and b >= 1 << (ADDR_W - 1):
+        b -= 1 << ADDR_W
+    return Instr(op, vals["d"], vals["a"], b, vals["n"] if op == "BR" else vals["n"] + 1, vals["na"] + 1,
+                 vals["nb"] + 1, vals["sa"], vals["sb"], vals["xd"], vals["xa"], vals["xb"], vals["rs"])

@@ -1,0 +1,232 @@
+"""The post-frame engine as a Python machine: the compiled program, run instruction by instruction on a
+register file of 16-bit limbs, with the table_walk unit and the record buffer beside it.
+
+    m = Machine(program)
+    words = m.run_frame(frame_data, params)       # the frame's 34 record words
+
+The machine executes exactly what the RTL engine executes (the instruction semantics of lirs.program.isa)
+and checks, after every write, that each named variable holds a value inside its declared width: a value
+that does not fit stops the run with the variable's name. table_walk is modelled by its results (the
+sums of SPEC 4.5 for the line the program hands over); its RTL twin is tested against the same model.
+"""
+
+import numpy as np
+
+from . import isa, ports
+from ..fixed.layout import FLAGS
+from ..fixed.post import overlap as mirror_overlap
+
+MASK = 0xFFFF
+
+
+class MachineError(Exception):
+    pass
+
+
+def to_int(limbs, signed):
+    v = 0
+    for i, x in enumerate(limbs):
+        v |= x << (16 * i)
+    if signed and limbs and limbs[-1] & 0x8000:
+        v -= 1 << (16 * len(limbs))
+    return v
+
+
+def to_limbs(v, n):
+    v &= (1 << (16 * n)) - 1
+    return [(v >> (16 * i)) & MASK for i in range(n)]
+
+
+def walk_pass(table, regs, with_overlap):
+    """table_walk's sums for one pass (SPEC 4.5): the line from the first run's row y0 on, with
+    q0, r0 = divmod(K_y0, D) and K_y+1 = K_y - (qc D + rc); overlap about (cx2, cy2) if asked."""
+    y, a, b = (np.asarray(t, dtype=object) for t in table)
+    out = dict.fromkeys(("overlap", "NP", "XP2", "YP", "NQ", "XQ2", "YQ"), 0)
+    if with_overlap:
+        out["overlap"] = mirror_overlap(table, regs["cx2"], regs["cy2"])
+    if len(y) == 0:
+        return out
+    d = regs["D"]
+    k = regs["q0"] * d + regs["r0"] - (y - y[0]) * (regs["qc"] * d + regs["rc"])
+    q = k // d
+    r = k - q * d
+    p_hi = np.minimum(b, q - (r == 0))
+    q_lo = np.maximum(a, q + 1)
+    for side, lo, hi in (("P", a, p_hi), ("Q", q_lo, b)):
+        n = np.maximum(hi - lo + 1, 0)
+        out["N" + side] = int(n.sum())
+        out["X" + side + "2"] = int(((lo + hi) * n).sum())
+        out["Y" + side] = int((y * n).sum())
+    return out
+
+
+def descriptor_fields(fd, params):
+    """What the streaming stage hands over for a closed frame (lirs.fixed.stream.FrameData): SPEC 3's
+    results with table_full set, the stored run count, the frame's latched registers and N_LINES."""
+    y, a, b = fd.runs
+    full = len(y) > params.MAX_RUNS
+    flags = set(fd.flags) | ({"table_full"} if full else set())
+    regs = fd.regs
+    return {"frame_id": fd.frame_id, "flags": sum(1 << FLAGS[f] for f in flags), "width": fd.width,
+            "height": fd.height, "n_runs": min(len(y), params.MAX_RUNS), "n_lines": params.N_LINES,
+            "xmin": int(a.min()) if len(y) else 0, "xmax": int(b.max()) if len(y) else 0,
+            "ymin": int(y.min()) if len(y) else 0, "ymax": int(y.max()) if len(y) else 0,
+            "alpha": regs["ALPHA"], "iter_limit": regs["ITER_LIMIT"], "eq_thr": regs["EQ_THR"],
+            "cs_thr": regs["CS_THR"], "iso_thr": regs["ISO_THR"], "min_area": regs["MIN_AREA"],
+            "ref_angle": regs["REF_ANGLE"], **fd.moments()}
+
+
+class Machine:
+    def __init__(self, program, check_widths=True, poison=None):
+        self.prog = program
+        self.poison = poison                 # a numpy Generator: fill the variables with noise per frame
+        self.code = [isa.decode(w) for w in program.words]
+        self.check = check_widths
+        # the named variables by address, for the width check after a write
+        self.owner = {}
+        for name, loc in program.symbols.items():
+            for i in range(loc.limbs):
+                self.owner[loc.addr + i] = (name, loc)
+        self.reset()
+
+    def reset(self):
+        self.trace = None                    # a list: every register-file write (pc, address, limb)
+        self.desc, self.table = {}, ((), (), ())
+        self.regs = list(self.prog.regs_init)
+        self.pc, self.n_flag, self.z_flag, self.idx, self.stack = 0, 0, 0, 0, []
+        self.steps = 0
+
+    # ------------------------------------------------------------------ operands
+    def addr(self, base, x):
+        return base + (self.idx if x else 0)
+
+    def value(self, base, n, signed, x):
+        a = self.addr(base, x)
+        return to_int(self.regs[a:a + n], signed)
+
+    def write(self, base, n, v, x=0):
+        a = self.addr(base, x)
+        self.regs[a:a + n] = to_limbs(v, n)
+        if self.trace is not None:
+            self.trace += [(self.pc, a + i, limb) for i, limb in enumerate(self.regs[a:a + n])]
+        if self.check:                       # every variable this write completes
+            for name in {self.owner[i][0] for i in range(a, a + n) if i in self.owner}:
+                loc = self.prog.symbols[name]
+                if not (a <= loc.addr and loc.addr + loc.limbs <= a + n):
+                    continue
+                val = to_int(self.regs[loc.addr:loc.addr + loc.limbs], loc.ty.signed)
+                if not loc.ty.lo <= val <= loc.ty.hi:
+                    raise MachineError(f"{name} = {val} outside its declared width (pc {self.pc})")
+
+    def flags(self, v, n):
+        v &= (1 << (16 * n)) - 1
+        self.z_flag = int(v == 0)
+        self.n_flag = (v >> (16 * n - 1)) & 1
+
+    # ------------------------------------------------------------------ one frame
+    def run_frame(self, fd, params):
+        """Run the program on one closed frame (lirs.fixed.stream.FrameData); the record's words."""
+        self.desc = self.descriptor(fd, params)
+        self.table = fd.table(params.MAX_RUNS)
+        return self.run()
+
+    def run(self, max_steps=2_000_000):
+        """Run until the program sends its record; the record's words."""
+        self.walk_in = dict.fromkeys(ports.OUTPUTS["walk"], 0)
+        self.walk_out = dict.fromkeys(ports.INPUTS["walk"], 0)
+        self.record = [0] * ports.REC_HALVES
+        self.events = []
+        self.pc, self.stack = 0, []
+        if self.poison is not None:          # the hardware keeps the last frame's values: rely on none
+            noise = self.poison.integers(0, 1 << 16, len(self.regs))
+            self.regs = [r if i in self.prog.constants else int(noise[i]) for i, r in enumerate(self.regs)]
+        for _ in range(max_steps):
+            ins = self.code[self.pc]
+            self.steps += 1
+            if ins.op == "EV" and isa.EVENTS[ins.a] == "send_record":
+                self.events.append("send_record")
+                self.pc += 1
+                break
+            self.step(ins)
+        else:
+            raise MachineError("program does not finish")
+        return [self.record[2 * i] | self.record[2 * i + 1] << 16 for i in range(ports.REC_HALVES // 2)]
+
+    def variable(self, name):
+        loc = self.prog.symbols[name]
+        return to_int(self.regs[loc.addr:loc.addr + loc.limbs], loc.ty.signed)
+
+    @staticmethod
+    def descriptor(fd, params):
+        """The input-port limbs of a frame's descriptor."""
+        vals = descriptor_fields(fd, params)
+        limbs = {}
+        for name, (addr, n, _, _) in ports.INPUTS["desc"].items():
+            for i, v in enumerate(to_limbs(vals[name], n)):
+                limbs[addr + i] = v
+        return limbs
+
+    def port_in(self, addr):
+        if addr in self.desc:
+            return self.desc[addr]
+        for name, (base, n, _, _) in ports.INPUTS["walk"].items():
+            if base <= addr < base + n:
+                return to_limbs(self.walk_out[name], n)[addr - base]
+        raise MachineError(f"IN from unmapped port {addr}")
+
+    def port_out(self, addr, limb):
+        if ports.REC_BASE <= addr < ports.REC_BASE + ports.REC_HALVES:
+            self.record[addr - ports.REC_BASE] = limb
+            return
+        for name, (base, n, _, signed) in ports.OUTPUTS["walk"].items():
+            if base <= addr < base + n:
+                cur = to_limbs(self.walk_in[name], n)
+                cur[addr - base] = limb
+                self.walk_in[name] = to_int(cur, signed)
+                return
+        raise MachineError(f"OUT to unmapped port {addr}")
+
+    def step(self, ins):
+        op, nxt = ins.op, self.pc + 1
+        if op in isa.ALU_OPS:
+            a = self.value(ins.a, ins.na, ins.sa, ins.xa)
+            b = self.value(ins.b, ins.nb, ins.sb, ins.xb)
+            if op == "SHIFT":
+                s = b if ins.rs else ins.b
+                r = a >> s if s >= 0 else a << -s
+            elif op == "BITLEN":
+                r = (a & ((1 << (16 * ins.na)) - 1)).bit_length()
+            else:
+                r = {"ADD": a + b, "SUB": a - b, "CMP": a - b, "AND": a & b, "OR": a | b, "MUL": a * b}[op]
+            self.flags(r, ins.n)
+            if op != "CMP":
+                self.write(ins.d, ins.n, r, ins.xd)
+        elif op == "IN":
+            self.write(ins.d, ins.n, to_int([self.port_in(ins.a + j) for j in range(ins.n)], False), ins.xd)
+        elif op == "OUT":
+            v = to_limbs(self.value(ins.a, ins.na, ins.sa, ins.xa), ins.n)
+            for j in range(ins.n):
+                self.port_out(ins.d + j, v[j])
+        elif op == "IDX":
+            self.idx = self.value(ins.a, ins.na, 0, ins.xa) & ((1 << isa.ADDR_W) - 1)
+        elif op == "BR":
+            c = isa.CONDS[ins.n]
+            n, z = self.n_flag, self.z_flag
+            take = {"always": True, "lt": n, "ge": not n, "eq": z, "ne": not z, "le": n or z,
+                    "gt": not n and not z}[c]
+            if take:
+                nxt = ins.d
+        elif op == "CALL":
+            if len(self.stack) == isa.CALL_DEPTH:
+                raise MachineError("call stack overflow")
+            self.stack.append(nxt)
+            nxt = ins.d
+        elif op == "RET":
+            nxt = self.stack.pop()
+        elif op == "EV":
+            ev = isa.EVENTS[ins.a]
+            self.events.append(ev)
+            if ev in ("walk_overlap", "walk_split"):
+                self.walk_out = walk_pass(self.table, self.walk_in, ev == "walk_overlap")
+        self.pc = nxt
+

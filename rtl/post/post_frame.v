@@ -1,0 +1,178 @@
+`default_nettype none
+`include "lirs_layout.vh"
+// The post-frame stage (SPEC 4): the engine post_seq runs the program of post_frame.lst once per closed
+// frame; this module gives it its ports and events.
+//
+//   input ports   desc.*  the descriptor of the frame (held by the streaming stage until it is freed)
+//                 walk.*  the sums of the last table_walk pass
+//   output ports  rec.*   the record buffer of result_pack
+//                 walk.*  the line and the mirror centre of the next table_walk pass
+//   events        take_frame (waits for a descriptor), free_descriptor (desc_ready: the stream may close
+//                 the next frame; the line-table port now reads this frame's bank), walk_overlap and
+//                 walk_split (a table_walk pass), release_table (rd_release: the bank is free),
+//                 send_record (result_pack sends the record; waits for a free record buffer)
+// Every port is 16-bit limbs at the addresses of lirs/program/ports.py (post_ports.vh); fields narrower
+// than their limbs read as zero-extended.
+module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, desc_width, desc_height,
+                   desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21,
+                   desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, desc_alpha, desc_iter_limit,
+                   desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area, desc_ref_angle, rd_addr, rd_data,
+                   rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;
+    parameter N_LINES  = 2;
+`include "lirs_widths.vh"
+`include "post_ports.vh"
+`include "post_frame_prog.vh"
+
+    input  wire              clk;
+    input  wire              rst;
+    input  wire              desc_valid;
+    output reg               desc_ready;
+    input  wire [15:0]       desc_frame_id;
+    input  wire [15:0]       desc_flags;
+    input  wire [15:0]       desc_width;
+    input  wire [15:0]       desc_height;
+    input  wire [RW-1:0]     desc_n_runs;
+    input  wire [NW-1:0]     desc_m00;
+    input  wire [MW10-1:0]   desc_m10;
+    input  wire [MW01-1:0]   desc_m01;
+    input  wire [MW20-1:0]   desc_m20;
+    input  wire [MW11-1:0]   desc_m11;
+    input  wire [MW02-1:0]   desc_m02;
+    input  wire [MW30-1:0]   desc_m30;
+    input  wire [MW21-1:0]   desc_m21;
+    input  wire [MW12-1:0]   desc_m12;
+    input  wire [MW03-1:0]   desc_m03;
+    input  wire [XW-1:0]     desc_xmin;
+    input  wire [XW-1:0]     desc_xmax;
+    input  wire [YW-1:0]     desc_ymin;
+    input  wire [YW-1:0]     desc_ymax;
+    input  wire [23:0]       desc_alpha;
+    input  wire [7:0]        desc_iter_limit;
+    input  wire [16:0]       desc_eq_thr;
+    input  wire [16:0]       desc_cs_thr;
+    input  wire [16:0]       desc_iso_thr;
+    input  wire [31:0]       desc_min_area;
+    input  wire [23:0]       desc_ref_angle;
+    output wire [RW-1:0]     rd_addr;
+    input  wire [YW+2*XW-1:0] rd_data;
+    output reg               rd_release;
+    output wire [31:0]       m_axis_rec_tdata;
+    output wire              m_axis_rec_tvalid;
+    input  wire              m_axis_rec_tready;
+    output wire              m_axis_rec_tlast;
+    output wire              busy;
+
+    lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) u_check ();
+    localparam [3:0] LINES = N_LINES[3:0];
+    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_WALK_OV = 3'd2, E_WALK = 3'd3, E_RELEASE = 3'd4,
+                     E_SEND = 3'd5;
+
+    // ---------------------------------------------------------------- the engine
+    wire [9:0]  in_addr, out_addr;
+    wire [15:0] out_data;
+    reg  [15:0] in_data;
+    wire        out_we, ev_valid, ev_ready;
+    wire [2:0]  ev_code;
+    post_seq #(.PROG_DEPTH(POST_PROG_DEPTH), .REGS_DEPTH(POST_REGS_DEPTH), .PW(POST_PW), .PROG(POST_PROG),
+               .REGS(POST_REGS)) u_seq (
+        .clk(clk), .rst(rst), .in_addr(in_addr), .in_data(in_data), .out_we(out_we), .out_addr(out_addr),
+        .out_data(out_data), .ev_valid(ev_valid), .ev_code(ev_code), .ev_ready(ev_ready));
+
+    // ---------------------------------------------------------------- input ports (two cycles, like the RAM)
+    reg  [16*64-1:0] dflat;                            // limbs 0 .. 63: the descriptor
+    reg  [16*32-1:0] wflat;                            // limbs 64 .. 95: the walk's sums
+    wire [NW-1:0]    w_overlap, w_np, w_nq;
+    wire [MW10:0]    w_xp2, w_xq2;
+    wire [MW01-1:0]  w_yp, w_yq;
+    always @* begin
+        dflat = {16 * 64{1'b0}};
+        dflat[16*PIN_DESC_FRAME_ID +: 16]  = desc_frame_id;
+        dflat[16*PIN_DESC_FLAGS +: 16]     = desc_flags;
+        dflat[16*PIN_DESC_WIDTH +: 16]     = desc_width;
+        dflat[16*PIN_DESC_HEIGHT +: 16]    = desc_height;
+        dflat[16*PIN_DESC_N_RUNS +: RW]    = desc_n_runs;
+        dflat[16*PIN_DESC_XMIN +: XW]      = desc_xmin;
+        dflat[16*PIN_DESC_XMAX +: XW]      = desc_xmax;
+        dflat[16*PIN_DESC_YMIN +: YW]      = desc_ymin;
+        dflat[16*PIN_DESC_YMAX +: YW]      = desc_ymax;
+        dflat[16*PIN_DESC_N_LINES +: 4]    = LINES;
+        dflat[16*PIN_DESC_ALPHA +: 24]     = desc_alpha;
+        dflat[16*PIN_DESC_ITER_LIMIT +: 8] = desc_iter_limit;
+        dflat[16*PIN_DESC_EQ_THR +: 17]    = desc_eq_thr;
+        dflat[16*PIN_DESC_CS_THR +: 17]    = desc_cs_thr;
+        dflat[16*PIN_DESC_ISO_THR +: 17]   = desc_iso_thr;
+        dflat[16*PIN_DESC_MIN_AREA +: 32]  = desc_min_area;
+        dflat[16*PIN_DESC_REF_ANGLE +: 24] = desc_ref_angle;
+        dflat[16*PIN_DESC_M00 +: NW]       = desc_m00;
+        dflat[16*PIN_DESC_M10 +: MW10]     = desc_m10;
+        dflat[16*PIN_DESC_M01 +: MW01]     = desc_m01;
+        dflat[16*PIN_DESC_M20 +: MW20]     = desc_m20;
+        dflat[16*PIN_DESC_M11 +: MW11]     = desc_m11;
+        dflat[16*PIN_DESC_M02 +: MW02]     = desc_m02;
+        dflat[16*PIN_DESC_M30 +: MW30]     = desc_m30;
+        dflat[16*PIN_DESC_M21 +: MW21]     = desc_m21;
+        dflat[16*PIN_DESC_M12 +: MW12]     = desc_m12;
+        dflat[16*PIN_DESC_M03 +: MW03]     = desc_m03;
+        wflat = {16 * 32{1'b0}};
+        wflat[16*(PIN_WALK_OVERLAP - PIN_WALK_BASE) +: NW] = w_overlap;
+        wflat[16*(PIN_WALK_NP - PIN_WALK_BASE) +: NW]      = w_np;
+        wflat[16*(PIN_WALK_XP2 - PIN_WALK_BASE) +: MW10 + 1] = w_xp2;
+        wflat[16*(PIN_WALK_YP - PIN_WALK_BASE) +: MW01]    = w_yp;
+        wflat[16*(PIN_WALK_NQ - PIN_WALK_BASE) +: NW]      = w_nq;
+        wflat[16*(PIN_WALK_XQ2 - PIN_WALK_BASE) +: MW10 + 1] = w_xq2;
+        wflat[16*(PIN_WALK_YQ - PIN_WALK_BASE) +: MW01]    = w_yq;
+    end
+    reg  [9:0] in_a;
+    always @(posedge clk) begin
+        in_a    <= in_addr;
+        in_data <= (in_a < PIN_WALK_BASE) ? dflat[16*in_a[5:0] +: 16] : wflat[16*in_a[4:0] +: 16];
+    end
+
+    // ---------------------------------------------------------------- output ports
+    reg  [16*16-1:0] wpar;                             // the walk's parameters, written by limbs
+    wire [9:0] wp = out_addr - POUT_WALK_BASE;
+    always @(posedge clk)
+        if (out_we && out_addr >= POUT_WALK_BASE) wpar[16*wp[3:0] +: 16] <= out_data;
+
+    // ---------------------------------------------------------------- events
+    wire walk_done, send_ok;
+    reg  walk_go, walk_started;
+    assign ev_ready = (ev_code == E_TAKE) ? desc_valid :
+                      (ev_code == E_WALK_OV || ev_code == E_WALK) ? walk_started && walk_done && !walk_go :
+                      (ev_code == E_SEND) ? send_ok : 1'b1;
+    wire ev_done = ev_valid && ev_ready;
+    always @(posedge clk) begin
+        walk_go    <= ev_valid && (ev_code == E_WALK_OV || ev_code == E_WALK) && !walk_started && !rst;
+        if (rst || ev_done) walk_started <= 1'b0;
+        else if (walk_go) walk_started <= 1'b1;
+        desc_ready <= ev_done && ev_code == E_FREE && !rst;
+        rd_release <= ev_done && ev_code == E_RELEASE && !rst;
+    end
+
+    table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_walk (
+        .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV), .n_runs(desc_n_runs),
+        .cx2(wpar[16*(POUT_WALK_CX2 - POUT_WALK_BASE) +: XW + 1]),
+        .cy2(wpar[16*(POUT_WALK_CY2 - POUT_WALK_BASE) +: YW + 1]),
+        .d(wpar[16*(POUT_WALK_D - POUT_WALK_BASE) +: D_W]),
+        .rc(wpar[16*(POUT_WALK_RC - POUT_WALK_BASE) +: D_W]),
+        .qc(wpar[16*(POUT_WALK_QC - POUT_WALK_BASE) +: LINE_W + 1]),
+        .q0(wpar[16*(POUT_WALK_Q0 - POUT_WALK_BASE) +: Q_W]),
+        .r0(wpar[16*(POUT_WALK_R0 - POUT_WALK_BASE) +: D_W]),
+        .rd_addr(rd_addr), .rd_data(rd_data), .done(walk_done), .overlap(w_overlap), .np(w_np), .xp2(w_xp2),
+        .yp(w_yp), .nq(w_nq), .xq2(w_xq2), .yq(w_yq));
+
+    wire pack_busy;
+    result_pack u_pack (
+        .clk(clk), .rst(rst), .wr_en(out_we && out_addr < POUT_REC_HALVES), .wr_half(out_addr[6:0]),
+        .wr_data(out_data), .send(ev_done && ev_code == E_SEND), .send_ok(send_ok), .busy(pack_busy),
+        .m_axis_tdata(m_axis_rec_tdata), .m_axis_tvalid(m_axis_rec_tvalid), .m_axis_tready(m_axis_rec_tready),
+        .m_axis_tlast(m_axis_rec_tlast));
+
+    // busy unless the engine waits for a frame and no record waits or leaves
+    assign busy = !(ev_valid && ev_code == E_TAKE && !desc_valid) || pack_busy;
+    wire unused = &{1'b0, wpar, wp[9:4]};              // limbs above the fields' widths
+endmodule
+`default_nettype wire

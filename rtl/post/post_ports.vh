@@ -1,0 +1,80 @@
+// Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit.
+// Port addresses of the post-frame engine (lirs/program/ports.py): limbs of 16 bits.
+/* verilator lint_off UNUSEDPARAM */
+localparam PIN_DESC_FRAME_ID = 0, PIN_DESC_FRAME_ID_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_FLAGS = 1, PIN_DESC_FLAGS_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_WIDTH = 2, PIN_DESC_WIDTH_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_HEIGHT = 3, PIN_DESC_HEIGHT_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_N_RUNS = 4, PIN_DESC_N_RUNS_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_XMIN = 5, PIN_DESC_XMIN_LIMBS = 1;  // 12 bits
+localparam PIN_DESC_XMAX = 6, PIN_DESC_XMAX_LIMBS = 1;  // 12 bits
+localparam PIN_DESC_YMIN = 7, PIN_DESC_YMIN_LIMBS = 1;  // 12 bits
+localparam PIN_DESC_YMAX = 8, PIN_DESC_YMAX_LIMBS = 1;  // 12 bits
+localparam PIN_DESC_N_LINES = 9, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
+localparam PIN_DESC_ALPHA = 10, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
+localparam PIN_DESC_ITER_LIMIT = 12, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
+localparam PIN_DESC_EQ_THR = 13, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_CS_THR = 15, PIN_DESC_CS_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_ISO_THR = 17, PIN_DESC_ISO_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_MIN_AREA = 19, PIN_DESC_MIN_AREA_LIMBS = 2;  // 32 bits
+localparam PIN_DESC_REF_ANGLE = 21, PIN_DESC_REF_ANGLE_LIMBS = 2;  // 24 bits
+localparam PIN_DESC_M00 = 23, PIN_DESC_M00_LIMBS = 2;  // 25 bits
+localparam PIN_DESC_M10 = 25, PIN_DESC_M10_LIMBS = 3;  // 37 bits
+localparam PIN_DESC_M01 = 28, PIN_DESC_M01_LIMBS = 3;  // 37 bits
+localparam PIN_DESC_M20 = 31, PIN_DESC_M20_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M11 = 35, PIN_DESC_M11_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M02 = 39, PIN_DESC_M02_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M30 = 43, PIN_DESC_M30_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M21 = 47, PIN_DESC_M21_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M12 = 51, PIN_DESC_M12_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M03 = 55, PIN_DESC_M03_LIMBS = 4;  // 61 bits
+localparam PIN_WALK_OVERLAP = 64, PIN_WALK_OVERLAP_LIMBS = 2;  // 25 bits
+localparam PIN_WALK_NP = 66, PIN_WALK_NP_LIMBS = 2;  // 25 bits
+localparam PIN_WALK_XP2 = 68, PIN_WALK_XP2_LIMBS = 3;  // 38 bits
+localparam PIN_WALK_YP = 71, PIN_WALK_YP_LIMBS = 3;  // 37 bits
+localparam PIN_WALK_NQ = 74, PIN_WALK_NQ_LIMBS = 2;  // 25 bits
+localparam PIN_WALK_XQ2 = 76, PIN_WALK_XQ2_LIMBS = 3;  // 38 bits
+localparam PIN_WALK_YQ = 79, PIN_WALK_YQ_LIMBS = 3;  // 37 bits
+localparam POUT_REC_FLAGS = 0, POUT_REC_FLAGS_LIMBS = 1;  // 16 bits
+localparam POUT_REC_FRAME_ID = 1, POUT_REC_FRAME_ID_LIMBS = 1;  // 16 bits
+localparam POUT_REC_WIDTH = 2, POUT_REC_WIDTH_LIMBS = 1;  // 16 bits
+localparam POUT_REC_HEIGHT = 3, POUT_REC_HEIGHT_LIMBS = 1;  // 16 bits
+localparam POUT_REC_N_USED = 4, POUT_REC_N_USED_LIMBS = 1;  // 8 bits
+localparam POUT_REC_N_RUNS = 5, POUT_REC_N_RUNS_LIMBS = 1;  // 16 bits
+localparam POUT_REC_M00 = 6, POUT_REC_M00_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M10 = 10, POUT_REC_M10_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M01 = 14, POUT_REC_M01_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M20 = 18, POUT_REC_M20_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M11 = 22, POUT_REC_M11_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M02 = 26, POUT_REC_M02_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M30 = 30, POUT_REC_M30_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M21 = 34, POUT_REC_M21_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M12 = 38, POUT_REC_M12_LIMBS = 4;  // 64 bits
+localparam POUT_REC_M03 = 42, POUT_REC_M03_LIMBS = 4;  // 64 bits
+localparam POUT_REC_XMIN = 46, POUT_REC_XMIN_LIMBS = 1;  // 16 bits
+localparam POUT_REC_XMAX = 47, POUT_REC_XMAX_LIMBS = 1;  // 16 bits
+localparam POUT_REC_YMIN = 48, POUT_REC_YMIN_LIMBS = 1;  // 16 bits
+localparam POUT_REC_YMAX = 49, POUT_REC_YMAX_LIMBS = 1;  // 16 bits
+localparam POUT_REC_XC = 50, POUT_REC_XC_LIMBS = 2;  // 32 bits
+localparam POUT_REC_YC = 52, POUT_REC_YC_LIMBS = 2;  // 32 bits
+localparam POUT_REC_AXIS = 54, POUT_REC_AXIS_LIMBS = 2;  // 24 bits
+localparam POUT_REC_DIRECTION = 56, POUT_REC_DIRECTION_LIMBS = 2;  // 24 bits
+localparam POUT_REC_ROTATION = 58, POUT_REC_ROTATION_LIMBS = 2;  // 24 bits
+localparam POUT_REC_C21 = 60, POUT_REC_C21_LIMBS = 2;  // 24 bits
+localparam POUT_REC_OVERLAP = 62, POUT_REC_OVERLAP_LIMBS = 2;  // 32 bits
+localparam POUT_REC_AREA_SMALL = 64, POUT_REC_AREA_SMALL_LIMBS = 2;  // 32 bits
+localparam POUT_REC_AREA_LARGE = 66, POUT_REC_AREA_LARGE_LIMBS = 2;  // 32 bits
+localparam POUT_WALK_D = 128, POUT_WALK_D_LIMBS = 3;  // 44 bits
+localparam POUT_WALK_RC = 131, POUT_WALK_RC_LIMBS = 3;  // 44 bits
+localparam POUT_WALK_QC = 134, POUT_WALK_QC_LIMBS = 2;  // 21 bits
+localparam POUT_WALK_Q0 = 136, POUT_WALK_Q0_LIMBS = 3;  // 33 bits
+localparam POUT_WALK_R0 = 139, POUT_WALK_R0_LIMBS = 3;  // 44 bits
+localparam POUT_WALK_CX2 = 142, POUT_WALK_CX2_LIMBS = 1;  // 13 bits
+localparam POUT_WALK_CY2 = 143, POUT_WALK_CY2_LIMBS = 1;  // 13 bits
+localparam PIN_DESC_LIMBS = 59;
+localparam PIN_WALK_BASE = 64;
+localparam PIN_WALK_LIMBS = 18;
+localparam POUT_REC_HALVES = 68;
+localparam POUT_WALK_BASE = 128;
+localparam POUT_WALK_LIMBS = 16;
+/* verilator lint_on UNUSEDPARAM */

@@ -1,0 +1,55 @@
+`default_nettype none
+// post_frame on a line table the test fills through a write port (the streaming stage's bank, without
+// the streaming stage); the descriptor and the record stream are post_frame's own ports.
+module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, desc_frame_id, desc_flags,
+                      desc_width, desc_height, desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11,
+                      desc_m02, desc_m30, desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax,
+                      desc_alpha, desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area,
+                      desc_ref_angle, rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready,
+                      m_axis_rec_tlast, busy);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;
+    parameter N_LINES  = 2;
+`include "lirs_widths.vh"
+    input  wire              clk, rst, we_run, desc_valid, m_axis_rec_tready;
+    input  wire [RW-1:0]     wa_run, desc_n_runs;
+    input  wire [YW+2*XW-1:0] wd_run;
+    output wire              desc_ready, rd_release, m_axis_rec_tvalid, m_axis_rec_tlast, busy;
+    input  wire [15:0]       desc_frame_id, desc_flags, desc_width, desc_height;
+    input  wire [NW-1:0]     desc_m00;
+    input  wire [MW10-1:0]   desc_m10;
+    input  wire [MW01-1:0]   desc_m01;
+    input  wire [MW20-1:0]   desc_m20;
+    input  wire [MW11-1:0]   desc_m11;
+    input  wire [MW02-1:0]   desc_m02;
+    input  wire [MW30-1:0]   desc_m30;
+    input  wire [MW21-1:0]   desc_m21;
+    input  wire [MW12-1:0]   desc_m12;
+    input  wire [MW03-1:0]   desc_m03;
+    input  wire [XW-1:0]     desc_xmin, desc_xmax;
+    input  wire [YW-1:0]     desc_ymin, desc_ymax;
+    input  wire [23:0]       desc_alpha, desc_ref_angle;
+    input  wire [7:0]        desc_iter_limit;
+    input  wire [16:0]       desc_eq_thr, desc_cs_thr, desc_iso_thr;
+    input  wire [31:0]       desc_min_area;
+    output wire [31:0]       m_axis_rec_tdata;
+
+    wire [RW-1:0]      rd_addr;
+    wire [YW+2*XW-1:0] rd_data;
+    sdp_ram #(.DEPTH(1 << RW), .DW(YW + 2 * XW)) table_ram (
+        .clk(clk), .we(we_run), .waddr(wa_run), .wdata(wd_run), .raddr(rd_addr), .rdata(rd_data));
+
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) dut (
+        .clk(clk), .rst(rst), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_frame_id(desc_frame_id),
+        .desc_flags(desc_flags), .desc_width(desc_width), .desc_height(desc_height), .desc_n_runs(desc_n_runs),
+        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20), .desc_m11(desc_m11),
+        .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21), .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
+        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
+        .desc_ref_angle(desc_ref_angle), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
+        .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
+        .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));
+endmodule
+`default_nettype wire

@@ -39,6 +39,13 @@ def gray_levels(part, polarity):
     return lo, hi
 
 
+def check_levels(levels):
+    """(background, part) gray levels given for the sub-pixel weights: two different levels in 0..255."""
+    lo, hi = levels
+    if not (0.0 <= lo <= 255.0 and 0.0 <= hi <= 255.0) or lo == hi:      # also false for NaN
+        raise LirsError(f"the sub-pixel levels must be two different gray levels in 0..255, not {lo:g},{hi:g}")
+
+
 def mass(part, cfg, mode, levels):
     """Weight of every roi pixel: the mask (binary) or the clamped gray ramp over the part's edge ring."""
     if mode == "binary":
@@ -156,6 +163,9 @@ def measure_part(part, cfg, mode="binary", remc=None, levels=None, ref_deg=None)
     if int(part.mask.sum()) < cfg.min_area:
         status.append("too_small")
         return obj
+    if not m["m00"] > 0:         # sub-pixel levels that give every pixel of the part zero weight
+        status.append("empty")
+        return obj
     cx, cy = mom.centroid(m)
     mu = mom.central_moments(m)
     axis = mom.axis_deg(mu)
@@ -207,6 +217,8 @@ def measure_image(gray, cfg, mode="binary", remc=None, pre=PreprocessConfig(), r
     """
     if mode not in MODES:
         raise LirsError(f"mode must be one of {', '.join(MODES)}, not {mode!r}")
+    if levels is not None:
+        check_levels(levels)
     ref = None if reference is None else reference_angle(measure_image(reference, cfg, mode, remc, pre,
                                                                        levels=levels))
     parts = find_parts(gray, cfg, pre, pad=PAD if mode == "subpixel" else 0)

@@ -140,23 +140,3 @@ def find_parts(gray, cfg, pre=PreprocessConfig(), pad=0):
     for i, p in enumerate(parts):
         p.label = i + 1
     return parts
-
-
-def read_gray(path):
-    """An image file as 8-bit gray; LirsError (one line) when it cannot be read or decoded."""
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as exc:
-        raise LirsError(f"cannot read image {path}: {exc.strerror or exc}") from None
-    if not data:
-        raise LirsError(f"image file {path} is empty")
-    level = cv2.getLogLevel()
-    cv2.setLogLevel(0)                   # a corrupt file is reported here, not by the decoder's warnings
-    try:
-        gray = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_GRAYSCALE)
-    finally:
-        cv2.setLogLevel(level)
-    if gray is None or gray.size == 0:
-        raise LirsError(f"cannot decode image {path} (corrupt or not an image)")
-    return gray

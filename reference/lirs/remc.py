@@ -6,13 +6,13 @@ A is calibrated from a chessboard lying on the work plane and scaled so that, at
 coordinates keep the image's position, orientation and area scale (they stay in pixel units).
 """
 
-import json
 import math
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from . import jsonio
 from .camera import homography_jacobian
 from .errors import LirsError
 
@@ -42,17 +42,12 @@ def check_matrix(a):
 def save_matrix(path, a, info=None):
     a = check_matrix(a)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    Path(path).write_text(json.dumps({"matrix": a.tolist(), "info": info or {}}, indent=1) + "\n")
+    jsonio.write(path, {"matrix": a.tolist(), "info": info or {}})
 
 
 def load_matrix(path):
     """The normalised correction matrix stored by save_matrix (a bare 3x3 JSON list is accepted too)."""
-    try:
-        d = json.loads(Path(path).read_text())
-    except OSError as exc:
-        raise LirsError(f"cannot read correction matrix {path}: {exc.strerror}") from None
-    except ValueError as exc:
-        raise LirsError(f"correction matrix {path} is not valid JSON: {exc}") from None
+    d = jsonio.load(path, "correction matrix")
     if isinstance(d, dict):
         if "matrix" not in d:
             raise LirsError(f"correction matrix {path} has no 'matrix' entry")

@@ -6,7 +6,6 @@ stay straight, so the projected polygon and therefore the ground truth remain ex
 Gray = background + (foreground - background) * coverage, then optional Gaussian blur and seeded Gaussian noise.
 """
 
-import json
 import math
 from dataclasses import asdict, dataclass, field, fields
 from pathlib import Path
@@ -14,8 +13,10 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from . import jsonio
 from .camera import CameraPose, chessboard, pixel_scale, project
 from .errors import LirsError
+from .imagefile import write_image
 from .raster import coverage, coverage_patch
 from .shapes import SHAPE_NAMES, SHAPE_SYMMETRY, get_shape, polygon_moments
 
@@ -200,22 +201,14 @@ def random_scene(n_parts, width=1628, height=1236, shapes=SHAPE_NAMES, size_rang
 
 def save(path_png, image, truth):
     """Write the image as PNG and the truth beside it as the same-stem .json."""
-    path = Path(path_png)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(path), image):
-        raise LirsError(f"cannot write image {path}")
-    path.with_suffix(".json").write_text(json.dumps(truth, indent=1) + "\n")
+    write_image(path_png, image)
+    jsonio.write(Path(path_png).with_suffix(".json"), truth)
 
 
 def load_truth(path):
     """The truth dict of an image (path of the PNG or of its .json)."""
     p = Path(path).with_suffix(".json")
-    try:
-        d = json.loads(p.read_text())
-    except OSError as exc:
-        raise LirsError(f"cannot read ground truth {p}: {exc.strerror}") from None
-    except ValueError as exc:
-        raise LirsError(f"ground truth {p} is not valid JSON: {exc}") from None
+    d = jsonio.load(p, "ground truth")
     if not isinstance(d, dict) or not isinstance(d.get("parts"), list):
         raise LirsError(f"ground truth {p} has no parts list")
     return d

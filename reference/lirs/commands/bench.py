@@ -2,14 +2,13 @@
 --hardware also the RTL core's table (lirs.hwbench: clock cycles from the Verilator harness, frames per
 second at the Fmax of build/synth/summary.json)."""
 
-import json
 import platform
-from pathlib import Path
 
-from .. import hwbench
+from .. import hwbench, jsonio
 from ..bench import bench_frame, default_rows, engine_rows, markdown, time_rows
 from ..errors import LirsError
 from ..shapes import SHAPE_NAMES
+from . import finite
 from .measure import add_settings_args, settings
 
 
@@ -30,10 +29,7 @@ def run(args):
     if args.json:
         doc = dict(frame=desc, machine=platform.processor() or platform.machine(), python=platform.python_version(),
                    config=cfg.to_dict(), results=results, hardware=hardware)
-        try:
-            Path(args.json).write_text(json.dumps(doc, indent=1) + "\n")
-        except OSError as exc:
-            raise LirsError(f"cannot write {args.json}: {exc.strerror}") from None
+        jsonio.write(args.json, doc)
     return 0
 
 
@@ -41,8 +37,8 @@ def register(sub):
     p = sub.add_parser("bench", help="time the measurement per frame", description=__doc__)
     p.add_argument("--repeats", type=int, default=30)
     p.add_argument("--shape", default="plate", choices=SHAPE_NAMES)
-    p.add_argument("--size", type=float, default=420.0, metavar="PX")
-    p.add_argument("--angle", type=float, default=37.0, metavar="DEG")
+    p.add_argument("--size", type=finite, default=420.0, metavar="PX")
+    p.add_argument("--angle", type=finite, default=37.0, metavar="DEG")
     p.add_argument("--width", type=int, default=1628)
     p.add_argument("--height", type=int, default=1236)
     p.add_argument("--engines", metavar="LIST", help="also time these lirs.engines engines, e.g. fixed,rtl")

@@ -8,9 +8,7 @@ lirs/board.py). Load the bitstream first: openFPGALoader -b ulx3s build/synth/ul
 the golden model (lirs.fixed.core.Core) fed the same frames.
 """
 
-import json
-from pathlib import Path
-
+from .. import jsonio
 from ..board import BAUD, BoardLink, SerialPort
 from ..config import LirsConfig
 from ..engines import record_object, registers, run_events
@@ -18,14 +16,13 @@ from ..errors import LirsError
 from ..fixed.cases import frame_events
 from ..fixed.params import Params
 from ..fixed.post import unpack
-from ..preprocess import read_gray
-from .measure import load_json
+from ..imagefile import read_gray
 
 INFO_REGS = ("ID", "CONFIG", "FRAMES", "DROPPED", "STATUS")
 
 
 def config(args):
-    d = load_json(args.config, "configuration") if args.config else {}
+    d = jsonio.load(args.config, "configuration") if args.config else {}
     if not isinstance(d, dict):
         raise LirsError("a configuration file must hold a JSON object")
     for key in ("threshold", "polarity"):
@@ -72,10 +69,7 @@ def send(args):
         print(f"| {path} | {','.join(obj['status']) or '-'} | {obj['area']} | {cen} | {fmt(obj['axis_deg'])} | "
               f"{fmt(obj['direction_deg'])} | {fmt(obj['rotation_deg'])} |")
     if args.json:
-        try:
-            Path(args.json).write_text(json.dumps(out, indent=1) + "\n")
-        except OSError as exc:
-            raise LirsError(f"cannot write {args.json}: {exc.strerror}") from None
+        jsonio.write(args.json, out)
     if args.check:
         print(f"{bad} record(s) differ from the golden model" if bad else
               f"all {len(records)} records match the golden model")

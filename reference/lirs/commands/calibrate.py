@@ -3,7 +3,7 @@
 import numpy as np
 
 from ..errors import LirsError
-from ..preprocess import read_gray
+from ..imagefile import read_gray
 from ..remc import calibrate, save_matrix
 
 

@@ -1,13 +1,16 @@
 """lirs demo: the sorting cell of section 5 on the bundled scene, measured by every engine."""
 
-import json
 import time
 from pathlib import Path
 
+from .. import jsonio
 from ..angles import angle_diff
 from ..config import LirsConfig
+from ..errors import LirsError
 from ..scene import Scene, load_truth, render, save
 from ..sort import sort_scene
+from . import finite
+from .measure import ENGINES
 
 SCENE = Path(__file__).resolve().parents[1] / "data" / "demo_scene.json"
 
@@ -18,7 +21,7 @@ def register(sub):
     p.add_argument("--scene", default=str(SCENE), help="scene JSON (default: the bundled one)")
     p.add_argument("--engines", default="float,subpixel,fixed,rtl",
                    help="comma-separated: float (binary), subpixel (float, gray-level moments), fixed, rtl, hls")
-    p.add_argument("--target", type=float, default=0.0, help="target pose angle of every part, degrees")
+    p.add_argument("--target", type=finite, default=0.0, help="target pose angle of every part, degrees")
     p.set_defaults(func=run)
 
 
@@ -32,8 +35,11 @@ def measurer(engine, cfg):
 
 
 def run(args):
+    names = args.engines.split(",")
+    unknown = sorted(set(names) - {"subpixel", *ENGINES})
+    if unknown:
+        raise LirsError(f"unknown engine {unknown[0]!r} (choose from subpixel, {', '.join(ENGINES)})")
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     scene = Scene.from_dict(load_truth(args.scene))
     gray, truth = render(scene)
     save(out / "demo.png", gray, truth)
@@ -42,7 +48,7 @@ def run(args):
     print(f"scene {args.scene}: {len(scene.parts)} parts, {scene.width}x{scene.height}; target pose {args.target} deg")
     print("| engine | part | true pose | measured pose | error (deg) | rotate by | residual (deg) | status |")
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |")
-    for engine in args.engines.split(","):
+    for engine in names:
         t0 = time.perf_counter()
         rows, _ = sort_scene(scene, args.target, measurer(engine, cfg))
         seconds = time.perf_counter() - t0
@@ -55,5 +61,5 @@ def run(args):
                   f"{fmt(row.get('error'))} | {fmt(row['rotation'])} | {fmt(row['residual'])} | "
                   f"{' '.join(row['status']) or 'ok'} |")
         report["engines"][engine] = {"seconds": seconds, "parts": rows}
-    (out / "demo_results.json").write_text(json.dumps(report, indent=1, default=float))
+    jsonio.write(out / "demo_results.json", report)
     print(f"image, truth and results in {out}/")

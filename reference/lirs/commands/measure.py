@@ -1,12 +1,18 @@
-"""lirs measure: rotation angle of every part in one or more images."""
+"""lirs measure: rotation angle of every part in one or more images.
 
-import json
+An image that cannot be read or measured is reported on stderr and the others are measured; the exit
+status is then 2. Otherwise it is 1 when an image has no part, else 0.
+"""
+
+import sys
 from dataclasses import replace
 
+from .. import jsonio
 from ..config import LirsConfig
-from ..errors import LirsError
-from ..measure import MODES, measure_image, reference_angle
-from ..preprocess import PreprocessConfig, read_gray
+from ..errors import LirsError, error_line
+from ..imagefile import read_image
+from ..measure import MODES, check_levels, measure_image, reference_angle
+from ..preprocess import PreprocessConfig
 from ..remc import load_matrix
 from . import number_pair
 
@@ -43,19 +49,9 @@ def add_engine_args(p):
     g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
 
 
-def load_json(path, what):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except OSError as exc:
-        raise LirsError(f"cannot read {what} {path}: {exc.strerror or exc}") from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-        raise LirsError(f"{what} {path} is not valid JSON: {exc}") from None
-
-
 def settings(args):
     """(LirsConfig, PreprocessConfig) from the shared options."""
-    d = load_json(args.config, "configuration") if args.config else {}
+    d = jsonio.load(args.config, "configuration") if args.config else {}
     if not isinstance(d, dict):
         raise LirsError("a configuration file must hold a JSON object")
     for opt, name in _CFG_OPTIONS.items():
@@ -79,11 +75,13 @@ def settings(args):
     return cfg, pre
 
 
-def measurer(args, pre):
+def measurer(args, cfg, pre):
     """callable(gray, cfg) -> objects for the chosen engine."""
     if args.engine == "float":
         remc = load_matrix(args.remc) if args.remc else None
         levels = number_pair(args.levels, "--levels", "LO,HI (two gray levels)") if args.levels else None
+        if levels:
+            check_levels(levels)
         return lambda gray, cfg: measure_image(gray, cfg, args.mode, remc, pre, levels=levels)
     if args.mode != "binary" or args.remc or args.levels:
         raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")
@@ -96,8 +94,9 @@ def _fmt(v, width):
 
 
 def table(doc):
-    lines = [f"{doc['image']} ({doc['width']}x{doc['height']}), engine {doc['engine']}, mode {doc['mode']}: "
-             + (f"{len(doc['objects'])} part(s)" if doc["objects"] else "no part found (empty)")]
+    found = f"{len(doc['objects'])} part(s)" if doc["objects"] else "no part found (empty)"
+    lines = [f"{doc['image']} ({doc['width']}x{doc['height']}, {doc['bit_depth']}-bit), engine {doc['engine']}, "
+             f"mode {doc['mode']}: {found}"]
     if doc["objects"]:
         lines.append(f"{'#':>3} {'bbox':<22} {'area':>10} {'centroid x':>11} {'y':>9} {'axis':>8} "
                      f"{'direction':>9} {'rotation':>9}  status")
@@ -111,20 +110,25 @@ def table(doc):
 
 def run(args):
     cfg, pre = settings(args)
-    measure = measurer(args, pre)
+    measure = measurer(args, cfg, pre)
     if args.reference:
-        cfg = replace(cfg, ref_angle_deg=reference_angle(measure(read_gray(args.reference), cfg)))
+        cfg = replace(cfg, ref_angle_deg=reference_angle(measure(read_image(args.reference, args.bit_depth)[0], cfg)))
     elif args.ref_angle is not None:
         cfg = replace(cfg, ref_angle_deg=args.ref_angle)
-    found_all = True
+    failed = empty = 0
     for path in args.images:
-        gray = read_gray(path)
-        objs = measure(gray, cfg)
-        found_all &= bool(objs)
-        doc = {"image": path, "width": int(gray.shape[1]), "height": int(gray.shape[0]), "engine": args.engine,
-               "mode": args.mode, "status": [] if objs else ["empty"], "objects": objs}
-        print(json.dumps(doc) if args.json else table(doc))
-    return 0 if found_all else 1
+        try:
+            gray, depth = read_image(path, args.bit_depth)
+            objs = measure(gray, cfg)
+            doc = {"image": path, "width": int(gray.shape[1]), "height": int(gray.shape[0]), "bit_depth": depth,
+                   "engine": args.engine, "mode": args.mode, "status": [] if objs else ["empty"], "objects": objs}
+            print(jsonio.dumps(doc) if args.json else table(doc), flush=True)
+        except LirsError as exc:
+            print(error_line(args.command, exc), file=sys.stderr, flush=True)
+            failed += 1
+            continue
+        empty += not objs
+    return 2 if failed else 1 if empty else 0
 
 
 def register(sub):
@@ -135,6 +139,9 @@ def register(sub):
     ref.add_argument("--reference", metavar="IMG", help="image whose largest part defines rotation 0")
     ref.add_argument("--ref-angle", type=float, metavar="DEG", help="direction of the reference pose")
     p.add_argument("--json", action="store_true", help="one JSON document per image")
+    p.add_argument("--bit-depth", type=int, choices=range(8, 17), metavar="8..16",
+                   help="bits of data in 16-bit images (default: 10, 12, 14 or 16, the fewest that hold the "
+                        "largest value)")
     add_settings_args(p)
     add_engine_args(p)
     p.set_defaults(func=run)

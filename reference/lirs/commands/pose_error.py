@@ -11,6 +11,7 @@ import numpy as np  # noqa: E402
 
 from .. import pose_error as pe  # noqa: E402
 from ..config import LirsConfig  # noqa: E402
+from . import finite  # noqa: E402
 
 
 def register(sub):
@@ -19,13 +20,13 @@ def register(sub):
                                    "through tilted cameras (Fig. 12, Fig. 13) and the plate measured through a "
                                    "tilted camera without and with the REMC correction (Table 1).")
     p.add_argument("--out", required=True, help="output directory for the PNG plots and CSV/markdown tables")
-    p.add_argument("--alpha", type=float, default=pe.TABLE1_TILT[0], help="camera tilt about X for Fig. 12 "
+    p.add_argument("--alpha", type=finite, default=pe.TABLE1_TILT[0], help="camera tilt about X for Fig. 12 "
                                                                           "and Table 1 (degrees)")
-    p.add_argument("--beta", type=float, default=pe.TABLE1_TILT[1], help="camera tilt about Y (degrees)")
-    p.add_argument("--size", type=float, default=60.0, help="plate length in mm (0.1 mm/px camera)")
+    p.add_argument("--beta", type=finite, default=pe.TABLE1_TILT[1], help="camera tilt about Y (degrees)")
+    p.add_argument("--size", type=finite, default=60.0, help="plate length in mm (0.1 mm/px camera)")
     p.add_argument("--mode", choices=("binary", "subpixel"), default="binary")
-    p.add_argument("--noise", type=float, default=0.0, help="Gaussian noise sigma of the rendered images")
-    p.add_argument("--blur", type=float, default=0.7, help="Gaussian blur sigma of the rendered images (px)")
+    p.add_argument("--noise", type=finite, default=0.0, help="Gaussian noise sigma of the rendered images")
+    p.add_argument("--blur", type=finite, default=0.7, help="Gaussian blur sigma of the rendered images (px)")
     p.set_defaults(func=run)
 
 

@@ -4,7 +4,8 @@ import dataclasses
 
 from ..camera import CameraPose, aimed_at, image_to_plane, pixel_scale
 from ..errors import LirsError
-from . import number_pair
+from ..imagefile import check_writable
+from . import finite, number_pair
 from .calibrate import parse_pattern
 from ..scene import Placement, Scene, load_truth, random_scene, render, render_chessboard, save
 from ..shapes import SHAPE_NAMES
@@ -18,14 +19,14 @@ def register(sub):
     p.add_argument("out", help="output PNG")
     p.add_argument("--scene", help="scene JSON (a truth file also works); replaces the other scene options")
     p.add_argument("--shape", choices=SHAPE_NAMES, help="part shape (default plate; random shapes with --parts)")
-    p.add_argument("--size", type=float, default=500.0, help="longest extent of the part in pixels")
-    p.add_argument("--angle", type=float, default=0.0, help="rotation, degrees counterclockwise on the screen")
-    p.add_argument("--x", type=float, help="centroid column (default image centre)")
-    p.add_argument("--y", type=float, help="centroid row (default image centre)")
+    p.add_argument("--size", type=finite, default=500.0, help="longest extent of the part in pixels")
+    p.add_argument("--angle", type=finite, default=0.0, help="rotation, degrees counterclockwise on the screen")
+    p.add_argument("--x", type=finite, help="centroid column (default image centre)")
+    p.add_argument("--y", type=finite, help="centroid row (default image centre)")
     p.add_argument("--width", type=int, default=1628)
     p.add_argument("--height", type=int, default=1236)
-    p.add_argument("--noise", type=float, default=0.0, help="Gaussian noise sigma in gray levels")
-    p.add_argument("--blur", type=float, default=0.0, help="Gaussian blur sigma in pixels")
+    p.add_argument("--noise", type=finite, default=0.0, help="Gaussian noise sigma in gray levels")
+    p.add_argument("--blur", type=finite, default=0.0, help="Gaussian blur sigma in pixels")
     p.add_argument("--parts", type=int, default=1, help="N > 1: random non-touching parts, sizes size/2..size")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--chessboard", metavar="COLSxROWS",
@@ -68,6 +69,7 @@ def build_scene(args):
 
 
 def run(args):
+    check_writable(args.out)
     if args.chessboard:
         image, truth = render_chessboard(_camera(args), parse_pattern(args.chessboard), 10.0,
                                          noise_sigma=args.noise, blur_sigma=args.blur, seed=args.seed)

@@ -1,30 +1,22 @@
 """lirs sort: pick every part of a scene and turn it to a target pose (the paper's sorting cell)."""
 
-import json
-
+from .. import jsonio
 from ..errors import LirsError
 from ..scene import SHAPE_NAMES, Scene, random_scene
 from ..sort import sort_scene
-from .measure import add_engine_args, add_settings_args, load_json, measurer, settings
-
-
-def parse_pair(text, name):
-    try:
-        lo, hi = (float(v) for v in text.split(","))
-    except ValueError:
-        raise LirsError(f"{name} takes two numbers MIN,MAX, not {text!r}") from None
-    return lo, hi
+from . import finite, number_pair
+from .measure import add_engine_args, add_settings_args, measurer, settings
 
 
 def make_scene(args):
     if args.scene:
-        return Scene.from_dict(load_json(args.scene, "scene"))
+        return Scene.from_dict(jsonio.load(args.scene, "scene"))
     shapes = args.shapes.split(",") if args.shapes else SHAPE_NAMES
     unknown = [s for s in shapes if s not in SHAPE_NAMES]
     if unknown:
         raise LirsError(f"unknown shape {unknown[0]!r}; known shapes: {', '.join(SHAPE_NAMES)}")
-    return random_scene(args.parts, args.width, args.height, shapes=shapes,
-                        size_range=parse_pair(args.size_range, "--size-range"), seed=args.seed,
+    size_range = number_pair(args.size_range, "--size-range", "two sizes MIN,MAX in px")
+    return random_scene(args.parts, args.width, args.height, shapes=shapes, size_range=size_range, seed=args.seed,
                         noise_sigma=args.noise)
 
 
@@ -33,12 +25,14 @@ def _f(v, width, prec=3):
 
 
 def run(args):
+    if args.tol < 0:
+        raise LirsError("--tol must be at least 0")
     cfg, pre = settings(args)
-    measure = measurer(args, pre)
+    measure = measurer(args, cfg, pre)
     rows, gray = sort_scene(make_scene(args), args.target, lambda g: measure(g, cfg))
     failed = [r for r in rows if r["residual"] is not None and abs(r["residual"]) > args.tol]
     if args.json:
-        print(json.dumps(dict(target_deg=args.target, tolerance_deg=args.tol, parts=rows, failed=len(failed))))
+        print(jsonio.dumps(dict(target_deg=args.target, tolerance_deg=args.tol, parts=rows, failed=len(failed))))
     else:
         print(f"target pose {args.target:g} deg, tolerance {args.tol:g} deg, {len(rows)} part(s)")
         print(f"{'#':>2} {'shape':<14} {'pick x':>9} {'pick y':>9} {'pose':>8} {'rotate':>8} {'after':>8} "
@@ -64,10 +58,10 @@ def register(sub):
     p.add_argument("--size-range", default="200,400", metavar="MIN,MAX", help="part sizes (px), random scene")
     p.add_argument("--width", type=int, default=1628)
     p.add_argument("--height", type=int, default=1236)
-    p.add_argument("--noise", type=float, default=0.0, metavar="SIGMA")
+    p.add_argument("--noise", type=finite, default=0.0, metavar="SIGMA")
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument("--target", type=float, default=0.0, metavar="DEG", help="pose every part must reach")
-    p.add_argument("--tol", type=float, default=0.5, metavar="DEG", help="largest residual allowed")
+    p.add_argument("--target", type=finite, default=0.0, metavar="DEG", help="pose every part must reach")
+    p.add_argument("--tol", type=finite, default=0.5, metavar="DEG", help="largest residual allowed")
     p.add_argument("--json", action="store_true")
     add_settings_args(p)
     add_engine_args(p)

@@ -1,15 +1,14 @@
 """lirs sweep: the rotary-stage experiment of the paper (section 3.3) on rendered frames."""
 
 import csv
-import json
 from pathlib import Path
 
-from .. import plots
+from .. import jsonio, plots
 from ..errors import LirsError
 from ..scene import render
 from ..shapes import SHAPE_NAMES
 from ..sweep import Progress, SweepSpec, main_object, run as run_sweep, summary
-from . import number_pair
+from . import finite, number_pair
 from .measure import add_engine_args, add_settings_args, measurer, settings
 
 
@@ -20,7 +19,7 @@ def write_outputs(out, rows, summ, ref, last):
             w = csv.DictWriter(f, fieldnames=["angle", "truth", "measured", "error", "time_ms", "flags"])
             w.writeheader()
             w.writerows(rows)
-        (out / "summary.json").write_text(json.dumps(summ, indent=1) + "\n")
+        jsonio.write(out / "summary.json", summ)
         plots.plot_error(rows, out / "error.png", f"{summ['spec']['shape']}: measured - true rotation")
         plots.plot_time(rows, out / "time.png")
         panels = [(ref["gray"], ref["obj"], f"reference, {ref['angle']:g} deg")]
@@ -37,7 +36,7 @@ def _f(v):
 
 def run(args):
     cfg, pre = settings(args)
-    measure = measurer(args, pre)
+    measure = measurer(args, cfg, pre)
     spec = SweepSpec(shape=args.shape, size=args.size, width=args.width, height=args.height, start=args.start,
                      stop=args.stop, step=args.step, noise=args.noise, blur=args.blur, seed=args.seed,
                      tilt=number_pair(args.tilt, "--tilt", "ALPHA,BETA in degrees") if args.tilt else None)
@@ -64,14 +63,14 @@ def register(sub):
     p = sub.add_parser("sweep", help="rotate a rendered part step by step and measure every frame",
                        description=__doc__)
     p.add_argument("--shape", default="plate", choices=SHAPE_NAMES)
-    p.add_argument("--size", type=float, default=420.0, metavar="PX", help="longest extent of the part")
+    p.add_argument("--size", type=finite, default=420.0, metavar="PX", help="longest extent of the part")
     p.add_argument("--width", type=int, default=1628)
     p.add_argument("--height", type=int, default=1236)
-    p.add_argument("--start", type=float, default=1.0, metavar="DEG")
-    p.add_argument("--stop", type=float, default=360.0, metavar="DEG")
-    p.add_argument("--step", type=float, default=1.0, metavar="DEG")
-    p.add_argument("--noise", type=float, default=0.0, metavar="SIGMA", help="gray noise (levels)")
-    p.add_argument("--blur", type=float, default=0.0, metavar="SIGMA", help="Gaussian blur (pixels)")
+    p.add_argument("--start", type=finite, default=1.0, metavar="DEG")
+    p.add_argument("--stop", type=finite, default=360.0, metavar="DEG")
+    p.add_argument("--step", type=finite, default=1.0, metavar="DEG")
+    p.add_argument("--noise", type=finite, default=0.0, metavar="SIGMA", help="gray noise (levels)")
+    p.add_argument("--blur", type=finite, default=0.0, metavar="SIGMA", help="Gaussian blur (pixels)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--tilt", metavar="ALPHA,BETA", help="camera tilt in degrees (paper section 4)")
     p.add_argument("--out", metavar="DIR", help="write sweep.csv, summary.json and the plots here")

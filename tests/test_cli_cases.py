@@ -1,0 +1,137 @@
+"""Every command as a user meets it, one table of cases: clean refusals (one line on stderr, exit 2),
+batches that go on past a bad image, image formats, JSON that is always JSON."""
+
+import json
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+import pytest
+
+from lirs import cli
+from lirs.camera import CameraPose, aimed_at
+from lirs.config import LirsConfig
+from lirs.imagefile import read_gray
+from lirs.measure import measure_image
+from lirs.scene import Placement, Scene, render, render_chessboard
+
+
+def refuse(name):
+    raise AssertionError(f"{name} in JSON output")
+
+
+def strict_json(text):
+    """JSON documents, one per line; NaN and Infinity are not JSON."""
+    return [json.loads(line, parse_constant=refuse) for line in text.splitlines()]
+
+
+def check_batch(out, files, tmp):
+    assert [d["image"] for d in strict_json(out)] == [str(files["plate"]), str(files["ref"])]
+
+
+def check_twelve_bit(out, files, tmp):
+    (doc,) = strict_json(out)
+    assert doc["bit_depth"] == 12 and doc["status"] == []
+    (want,) = measure_image(read_gray(files["plate"]), LirsConfig())
+    assert [o["moments"] for o in doc["objects"]] == [want["moments"]]
+
+
+def check_stated_depth(out, files, tmp):
+    (doc,) = strict_json(out)
+    assert doc["bit_depth"] == 16 and doc["status"] == ["empty"]
+
+
+def check_float_image(out, files, tmp):
+    (doc,) = strict_json(out)
+    (want,) = measure_image(read_gray(files["plate"]), LirsConfig())
+    assert doc["bit_depth"] == 32 and [o["moments"] for o in doc["objects"]] == [want["moments"]]
+
+
+def check_zero_weights(out, files, tmp):
+    (doc,) = strict_json(out)
+    assert [o["status"] for o in doc["objects"]] == [["empty"]] and doc["objects"][0]["centroid"] is None
+
+
+@dataclass
+class Case:
+    name: str
+    argv: str                # {file} names a fixture file, {tmp} the test's folder
+    status: int
+    errors: tuple = ()       # text that each stderr line must hold, one line per entry
+    check: object = None     # check(stdout, files, tmp)
+
+
+CASES = [
+    # settings: numbers finite, integers integers, values in range; the core's limits named
+    Case("iter-limit-type", "measure {plate} --iter-limit 2.5", 2, ("invalid int value",)),
+    Case("levels-nan", "measure {plate} --mode subpixel --levels nan,200", 2, ("--levels",)),
+    Case("levels-equal", "measure {plate} --mode subpixel --levels 100,100", 2, ("two different gray levels",)),
+    Case("unknown-option", "measure {plate} --bogus", 2, ("unrecognized arguments: --bogus",)),
+    Case("sort-target-inf", "sort --parts 3 --target inf", 2, ("argument --target: not a finite number",)),
+    Case("sort-tol", "sort --parts 1 --tol -1", 2, ("--tol must be at least 0",)),
+    Case("sweep-step-nan", "sweep --step nan", 2, ("argument --step: not a finite number",)),
+    Case("demo-engine", "demo --engines float,bogus --out {tmp}/d", 2, ("unknown engine 'bogus'",)),
+    # paths: bad, unwritable, unknown extension
+    Case("render-extension", "render {tmp}/out.txt", 2, ("unknown image extension '.txt'",)),
+    Case("render-unwritable", "render /proc/lirs/out.png", 2, ("cannot write image /proc/lirs/out.png",)),
+    Case("calibrate-out-folder", "calibrate {board} --out {tmp}", 2, ("Is a directory",)),
+    Case("vectors-unwritable", "vectors /proc/lirs", 2, ("cannot use /proc/lirs",)),
+    Case("pose-error-unwritable", "pose-error --out /proc/lirs", 2, ("cannot use /proc/lirs",)),
+    Case("bench-unwritable", "bench --repeats 1 --width 200 --height 200 --size 100 --json /proc/lirs.json", 2,
+         ("cannot write /proc/lirs.json",)),
+    # batches go on past a bad image and exit 2 at the end
+    Case("batch", "measure {plate} {tmp}/missing.png {garbage} {ref} --json", 2,
+         ("missing.png: No such file", "cannot decode image"), check_batch),
+    # images
+    Case("twelve-bit", "measure {p12} --json", 0, (), check_twelve_bit),
+    Case("stated-depth", "measure {p12} --json --bit-depth 16", 1, (), check_stated_depth),
+    Case("depth-exceeded", "measure {p12} --bit-depth 10", 2, ("holds the value 3520, beyond its 10-bit depth",)),
+    Case("float-image", "measure {float01} --json", 0, (), check_float_image),
+    Case("float-range", "measure {float255}", 2, ("as 0.0 black to 1.0 white",)),
+    Case("multi-page", "measure {pages}", 2, ("has 2 pages",)),
+    Case("signed-pixels", "measure {signed}", 2, ("int16 pixels",)),
+    # the trust rule in what the commands print and do
+    Case("zero-weights", "measure {plate} --mode subpixel --levels 250,255 --json", 0, (), check_zero_weights),
+]
+
+
+@pytest.fixture(scope="module")
+def files(tmp_path_factory):
+    d = tmp_path_factory.mktemp("cases")
+    f = {}
+
+    def image(name, img, ext=".png"):
+        f[name] = d / f"{name}{ext}"
+        assert cv2.imwrite(str(f[name]), img)
+
+    plate = render(Scene(500, 400, [Placement("plate", 251.3, 198.6, 10.0, 300)]))[0]
+    image("plate", plate)
+    image("ref", render(Scene(500, 400, [Placement("plate", 240.0, 210.0, 0.0, 300)]))[0])
+    image("p12", plate.astype(np.uint16) << 4)
+    image("float01", plate.astype(np.float32) / 255, ".tif")
+    image("float255", plate.astype(np.float32), ".tif")
+    image("signed", plate.astype(np.int16), ".tif")
+    f["pages"] = d / "pages.tif"
+    assert cv2.imwritemulti(str(f["pages"]), [plate, plate])
+    image("board", render_chessboard(aimed_at(CameraPose(width=1000, height=800)), (9, 6), 8.0)[0])
+    f["garbage"] = d / "garbage.png"
+    f["garbage"].write_bytes(b"not an image" * 20)
+    return f
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+def test_cli_case(case, files, tmp_path, capfd, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    argv = [a.format(tmp=tmp_path, **files) for a in case.argv.split()]
+    try:
+        status = cli.main(argv)
+    except SystemExit as exc:            # argparse refusals
+        status = exc.code
+    out, err = capfd.readouterr()
+    assert status == case.status, err
+    lines = err.splitlines()
+    assert len(lines) == len(case.errors), err
+    for line, text in zip(lines, case.errors):
+        assert line.startswith(f"lirs {argv[0]}: error: ") and text in line, line
+    if case.check:
+        case.check(out, files, tmp_path)

@@ -1,5 +1,5 @@
-"""Every command as a user meets it, one table of cases: clean refusals (one line on stderr, exit 2),
-batches that go on past a bad image, image formats, JSON that is always JSON."""
+"""Every command as a user meets it, one table of cases: clean refusals (one line on stderr, exit 2, the
+limit named), batches that go on past a bad image, image formats, JSON that is always JSON."""
 
 import json
 from dataclasses import dataclass
@@ -63,9 +63,23 @@ class Case:
 
 CASES = [
     # settings: numbers finite, integers integers, values in range; the core's limits named
+    Case("ref-angle-nan", "measure {plate} --ref-angle nan --json", 2, ("ref_angle_deg must be a finite number",)),
+    Case("ref-angle-inf-fixed", "measure {plate} --ref-angle inf --engine fixed", 2, ("ref_angle_deg",)),
+    Case("ref-angle-nan-fixed", "measure {plate} --ref-angle nan --engine fixed", 2, ("ref_angle_deg",)),
+    Case("alpha-nan", "measure {plate} --alpha nan", 2, ("alpha_deg must be a number in (0, 180)",)),
+    Case("alpha-register", "measure {plate} --alpha 0.000001 --engine fixed", 2, ("24-bit ALPHA register",)),
+    Case("lines-beyond-core", "measure {plate} --alpha 5 --iter-limit 8 --engine fixed", 2, ("N_LINES = 2",)),
+    Case("iter-limit-register", "measure {plate} --iter-limit 256", 2, ("8-bit ITER_LIMIT register",)),
     Case("iter-limit-type", "measure {plate} --iter-limit 2.5", 2, ("invalid int value",)),
+    Case("min-area-negative", "measure {plate} --min-area -5 --engine fixed", 2, ("32-bit MIN_AREA register",)),
     Case("levels-nan", "measure {plate} --mode subpixel --levels nan,200", 2, ("--levels",)),
     Case("levels-equal", "measure {plate} --mode subpixel --levels 100,100", 2, ("two different gray levels",)),
+    Case("config-string", "measure {plate} --config {alpha_text}", 2, ("alpha_deg must be a number",)),
+    Case("config-fraction", "measure {plate} --config {iter_fraction}", 2, ("iter_limit must be an integer",)),
+    Case("config-null", "measure {plate} --config {area_null}", 2, ("min_area must be an integer",)),
+    Case("config-bool", "measure {plate} --config {threshold_bool}", 2, ("threshold must be an integer",)),
+    Case("config-nan", "measure {plate} --config {cs_nan}", 2, ("cs_thr must be a number in [0, 1]",)),
+    Case("open-radius", "measure {plate} --open 100000", 2, ("open_px must be an integer in 0..64",)),
     Case("unknown-option", "measure {plate} --bogus", 2, ("unrecognized arguments: --bogus",)),
     Case("sort-target-inf", "sort --parts 3 --target inf", 2, ("argument --target: not a finite number",)),
     Case("sort-tol", "sort --parts 1 --tol -1", 2, ("--tol must be at least 0",)),
@@ -116,6 +130,11 @@ def files(tmp_path_factory):
     image("board", render_chessboard(aimed_at(CameraPose(width=1000, height=800)), (9, 6), 8.0)[0])
     f["garbage"] = d / "garbage.png"
     f["garbage"].write_bytes(b"not an image" * 20)
+    for name, text in (("alpha_text", '{"alpha_deg": "x"}'), ("iter_fraction", '{"iter_limit": 2.5}'),
+                       ("area_null", '{"min_area": null}'), ("threshold_bool", '{"threshold": true}'),
+                       ("cs_nan", '{"cs_thr": NaN}')):
+        f[name] = d / f"{name}.json"
+        f[name].write_text(text)
     return f
 
 

@@ -1,11 +1,66 @@
-"""Measurement settings shared by every engine (float units; the core's registers derive from them)."""
+"""Measurement settings shared by every engine, and the one place where settings are checked.
 
+Every engine accepts the same settings in the same ranges: the ranges the core's registers impose
+(lirs.fixed.layout) hold for the float engine too, so that no engine answers a setting that another one
+would wrap or clamp. What only the core cannot do is refused by lirs.engines.check_core.
+"""
+
+import math
+import numbers
 from dataclasses import asdict, dataclass, fields
 
 from .errors import LirsError
+from .fixed.layout import REGS
 
 
-@dataclass
+@dataclass(frozen=True)
+class Range:
+    """The accepted values of one numeric setting: an integer or a finite number in [lo, hi] (or (lo, hi))."""
+    integer: bool
+    lo: float = -math.inf
+    hi: float = math.inf
+    open: bool = False
+    limit: str = ""           # what sets the range, named in the message
+
+    def check(self, name, v):
+        if self.integer:
+            ok = isinstance(v, numbers.Integral) and not isinstance(v, bool) and self.lo <= v <= self.hi
+            want = f"an integer in {self.lo}..{self.hi}" if self.hi < math.inf else f"an integer >= {self.lo}"
+        else:
+            ok = (isinstance(v, numbers.Real) and not isinstance(v, bool) and math.isfinite(v)
+                  and (self.lo < v < self.hi if self.open else self.lo <= v <= self.hi))
+            ends = f"({self.lo:g}, {self.hi:g})" if self.open else f"[{self.lo:g}, {self.hi:g}]"
+            want = ("a finite number" if self.lo == -math.inf else
+                    f"a finite number >= {self.lo:g}" if self.hi == math.inf else f"a number in {ends}")
+        if not ok:
+            raise LirsError(f"{name} must be {want}{f' ({self.limit})' if self.limit else ''}, not {v!r}")
+
+
+def register_range(name, lo):
+    """Integers from lo up to the largest value of a core register (SPEC.md 6.1)."""
+    width = REGS[name][3]
+    return Range(True, lo, (1 << width) - 1, limit=f"the core's {width}-bit {name} register")
+
+
+def check_fields(obj, ranges):
+    """Check every field of a settings dataclass that has a Range."""
+    for name, rng in ranges.items():
+        rng.check(name, getattr(obj, name))
+
+
+RANGES = {
+    "threshold": register_range("THRESHOLD", 0),
+    "alpha_deg": Range(False, 0.0, 180.0, open=True),      # lines repeat every 180 degrees
+    "iter_limit": register_range("ITER_LIMIT", 1),
+    "eq_thr": Range(False, 0.0, 1.0),
+    "cs_thr": Range(False, 0.0, 1.0),
+    "iso_thr": Range(False, 0.0, 1.0),
+    "min_area": register_range("MIN_AREA", 0),
+    "ref_angle_deg": Range(False),
+}
+
+
+@dataclass(frozen=True)
 class LirsConfig:
     threshold: int = 128          # gray level; part pixel when g >= threshold (polarity "bright")
     polarity: str = "bright"      # "bright": part brighter than background, "dark": darker
@@ -20,19 +75,15 @@ class LirsConfig:
     def __post_init__(self):
         if self.polarity not in ("bright", "dark"):
             raise LirsError(f"polarity must be 'bright' or 'dark', not {self.polarity!r}")
-        if not 0 <= self.threshold <= 255:
-            raise LirsError(f"threshold {self.threshold} is outside 0..255")
-        if self.iter_limit < 1:
-            raise LirsError("iter_limit must be at least 1")
-        for name in ("eq_thr", "cs_thr", "iso_thr"):
-            if not 0.0 <= getattr(self, name) <= 1.0:
-                raise LirsError(f"{name} must lie in [0, 1]")
+        check_fields(self, RANGES)
 
     def to_dict(self):
         return asdict(self)
 
     @classmethod
     def from_dict(cls, d):
+        if not isinstance(d, dict):
+            raise LirsError("a configuration must be a JSON object")
         known = {f.name for f in fields(cls)}
         unknown = set(d) - known
         if unknown:

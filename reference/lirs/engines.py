@@ -2,7 +2,8 @@
 
 Software finds the parts (lirs.preprocess) and sends each part's region of interest to the core as one
 frame, as the paper does; the record comes back in ROI coordinates and is turned into the same object
-schema as the float reference, in full-image coordinates.
+schema as the float reference, in full-image coordinates. Settings the core cannot carry out are refused
+(check_core), never answered differently from the float engine.
 """
 
 import importlib
@@ -23,6 +24,17 @@ from .preprocess import PreprocessConfig, find_parts
 ENGINES = ("fixed", "rtl", "hls")
 # pad ROIs by one pixel so that the core's border flag means "touches the image border"
 ROI_PAD = 1
+HALF_TURN = 1 << (ANGLE_W - 1)
+
+
+def check_core(cfg, params):
+    """Refuse the settings the core would clamp or round away (SPEC.md 6.1); LirsConfig checked the rest."""
+    if cfg.iter_limit > params.N_LINES:
+        raise LirsError(f"iter_limit {cfg.iter_limit} is more than the core's N_LINES = {params.N_LINES} "
+                        f"separation lines; use --engine float or a core built with N_LINES >= {cfg.iter_limit}")
+    if registers(cfg)["ALPHA"] % HALF_TURN == 0:
+        raise LirsError(f"alpha_deg {cfg.alpha_deg:g} rounds to a multiple of 180 degrees in the core's "
+                        f"{ANGLE_W}-bit ALPHA register")
 
 
 def registers(cfg, threshold=None):
@@ -88,7 +100,7 @@ def record_object(f, origin, alpha):
         "c21_deg": f["c21"] * deg if n else None,
         "status": status,
         "lirs": {"n": f["n_used"], "areas": [f["area_small"], f["area_large"]] if f["n_used"] else None,
-                 "line_deg": (f["axis"] + f["n_used"] * alpha) % (1 << (ANGLE_W - 1)) * deg if f["n_used"] else None,
+                 "line_deg": (f["axis"] + f["n_used"] * alpha) % HALF_TURN * deg if f["n_used"] else None,
                  "vector": None, "overlap": f["overlap"] / n if n else None},
         "record": f,
     }
@@ -115,6 +127,7 @@ def run_events(engine, events, params):
 def measure_parts(parts, cfg, engine, pre, params=None):
     """One object per part, measured by the engine: each part's ROI is one frame."""
     params = params or Params()
+    check_core(cfg, params)
     events, origins = [], []
     for part in parts:
         img, thr, polarity = roi_frame(part, cfg, pre)

@@ -5,10 +5,17 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from .config import RANGES, Range, check_fields
 from .errors import LirsError
 
+# Opening or closing with a larger radius takes seconds per frame.
+MAX_RADIUS_PX = 64
+_RADIUS = Range(True, 0, MAX_RADIUS_PX, limit="a larger radius removes parts, not specks")
+_RANGES = {"open_px": _RADIUS, "close_px": _RADIUS,
+           "min_blob": Range(True, 1, 2 ** 31 - 1)}
 
-@dataclass
+
+@dataclass(frozen=True)
 class PreprocessConfig:
     denoise: str = "none"        # "none" | "median" | "gaussian" (3x3) before thresholding
     threshold: object = None     # None: LirsConfig.threshold; an int 0..255; or "otsu"
@@ -19,11 +26,9 @@ class PreprocessConfig:
     def __post_init__(self):
         if self.denoise not in ("none", "median", "gaussian"):
             raise LirsError(f"denoise must be none, median or gaussian, not {self.denoise!r}")
-        if self.threshold not in (None, "otsu") and not (isinstance(self.threshold, int)
-                                                        and 0 <= self.threshold <= 255):
-            raise LirsError(f"threshold must be 0..255 or 'otsu', not {self.threshold!r}")
-        if self.open_px < 0 or self.close_px < 0 or self.min_blob < 1:
-            raise LirsError("open_px and close_px must be >= 0 and min_blob >= 1")
+        if self.threshold not in (None, "otsu"):
+            RANGES["threshold"].check("threshold", self.threshold)
+        check_fields(self, _RANGES)
 
 
 @dataclass

@@ -15,6 +15,7 @@ import numpy as np
 
 from . import jsonio
 from .camera import CameraPose, chessboard, pixel_scale, project
+from .config import Range
 from .errors import LirsError
 from .imagefile import write_image
 from .raster import coverage, coverage_patch
@@ -80,27 +81,32 @@ def _placement(p):
     return Placement(**{k: v for k, v in p.items() if k in names})
 
 
-def _check(scene):
-    def number(name, v, lo=-math.inf):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or v < lo:
-            raise LirsError(f"{name} must be a finite number >= {lo}, not {v!r}")
+MAX_SIDE = 16384          # a larger frame's coverage map alone takes gigabytes
+SEED = Range(True, 0)
+_SIGMA = Range(False, 0.0)
+_LEVEL = Range(True, 0, 255)
 
-    if not (isinstance(scene.width, int) and isinstance(scene.height, int) and scene.width > 0 and scene.height > 0):
-        raise LirsError(f"image size must be positive integers, not {scene.width}x{scene.height}")
+
+def _check(scene):
+    side = Range(True, 1, MAX_SIDE)
+    side.check("width", scene.width)
+    side.check("height", scene.height)
     for name in ("background", "foreground"):
-        v = getattr(scene, name)
-        if isinstance(v, bool) or not isinstance(v, int) or not 0 <= v <= 255:
-            raise LirsError(f"{name} gray level must be an integer in 0..255, not {v!r}")
-    number("noise_sigma", scene.noise_sigma, 0.0)
-    number("blur_sigma", scene.blur_sigma, 0.0)
+        _LEVEL.check(name, getattr(scene, name))
+    _SIGMA.check("noise_sigma", scene.noise_sigma)
+    _SIGMA.check("blur_sigma", scene.blur_sigma)
+    SEED.check("seed", scene.seed)
     if scene.camera and (scene.camera.width, scene.camera.height) != (scene.width, scene.height):
         raise LirsError("the camera image size differs from the scene size")
+    reach = 10.0 * max(scene.width, scene.height)        # farther or larger parts cannot be shown
+    place, size = Range(False, -reach, reach), Range(False, 0.0, reach)
     for i, p in enumerate(scene.parts):
         if p.shape not in SHAPE_NAMES:
             raise LirsError(f"part {i}: unknown shape {p.shape!r}; known shapes: {', '.join(SHAPE_NAMES)}")
-        for name in ("x", "y", "angle_deg"):
-            number(f"part {i} {name}", getattr(p, name))
-        number(f"part {i} size", p.size, 0.0)
+        for name in ("x", "y"):
+            place.check(f"part {i} {name}", getattr(p, name))
+        Range(False).check(f"part {i} angle_deg", p.angle_deg)
+        size.check(f"part {i} size", p.size)
 
 
 def part_rings(placement, camera=None):
@@ -179,6 +185,9 @@ def render_chessboard(camera, pattern=(9, 6), square_mm=10.0, background=30, for
 def random_scene(n_parts, width=1628, height=1236, shapes=SHAPE_NAMES, size_range=(150, 400), seed=0,
                  margin=8, **scene_kw):
     """A scene of n_parts non-touching parts with random shapes, sizes, positions and angles (pixels)."""
+    SEED.check("seed", seed)
+    if not 0 < size_range[0] <= size_range[1]:
+        raise LirsError(f"the size range must be 0 < MIN <= MAX, not {size_range[0]:g},{size_range[1]:g}")
     rng = np.random.default_rng(seed)
     parts, discs = [], []
     for _ in range(n_parts):

@@ -18,6 +18,7 @@ from .scene import Placement, Scene, render
 
 # Where the part sits: off the pixel grid's symmetry points, so that no frame is special.
 OFFSET_PX = (0.27, 0.19)
+MAX_FRAMES = 100_000      # a thousand turns in 1-degree steps
 
 
 @dataclass
@@ -37,6 +38,8 @@ class SweepSpec:
     def __post_init__(self):
         if not (self.step > 0 and self.stop >= self.start):
             raise LirsError("a sweep needs step > 0 and stop >= start")
+        if (self.stop - self.start) / self.step >= MAX_FRAMES:
+            raise LirsError(f"a sweep takes at most {MAX_FRAMES} frames")
         if not self.size > 0:
             raise LirsError("the part size must be positive")
 

@@ -23,20 +23,20 @@ _CFG_OPTIONS = {"polarity": "polarity", "alpha": "alpha_deg", "iter_limit": "ite
 
 
 def add_settings_args(p):
-    """Measurement settings shared by measure, sweep, sort and bench."""
+    """Measurement settings shared by measure, sweep, sort and bench (checked by LirsConfig)."""
     g = p.add_argument_group("measurement settings")
     g.add_argument("--config", metavar="JSON", help="LirsConfig settings file (options below override it)")
     g.add_argument("--threshold", metavar="N|otsu", help="gray threshold 0..255, or otsu per frame")
     g.add_argument("--polarity", choices=["bright", "dark"], help="parts brighter or darker than background")
-    g.add_argument("--alpha", type=float, metavar="DEG", help="deviation angle between separation lines")
-    g.add_argument("--iter-limit", type=int, metavar="N", help="separation lines tried")
-    g.add_argument("--eq-thr", type=float, metavar="F", help="sides equal when |A1-A2| <= F*A")
-    g.add_argument("--cs-thr", type=float, metavar="F", help="centrosymmetric when self-overlap >= F")
-    g.add_argument("--iso-thr", type=float, metavar="F", help="isotropic when anisotropy <= F")
-    g.add_argument("--min-area", type=int, metavar="PX", help="smaller parts are flagged too_small")
+    g.add_argument("--alpha", type=float, metavar="DEG", help="deviation angle between separation lines, (0, 180)")
+    g.add_argument("--iter-limit", type=int, metavar="N", help="separation lines tried, 1..255 (core: 1..N_LINES)")
+    g.add_argument("--eq-thr", type=float, metavar="F", help="sides equal when |A1-A2| <= F*A, [0, 1]")
+    g.add_argument("--cs-thr", type=float, metavar="F", help="centrosymmetric when self-overlap >= F, [0, 1]")
+    g.add_argument("--iso-thr", type=float, metavar="F", help="isotropic when anisotropy <= F, [0, 1]")
+    g.add_argument("--min-area", type=int, metavar="PX", help="smaller parts are flagged too_small, >= 0")
     g.add_argument("--denoise", choices=["none", "median", "gaussian"], default="none")
-    g.add_argument("--open", type=int, default=0, metavar="PX", help="opening radius before labelling")
-    g.add_argument("--close", type=int, default=0, metavar="PX", help="closing radius before labelling")
+    g.add_argument("--open", type=int, default=0, metavar="PX", help="opening radius before labelling, 0..64")
+    g.add_argument("--close", type=int, default=0, metavar="PX", help="closing radius before labelling, 0..64")
     g.add_argument("--min-blob", type=int, default=16, metavar="PX", help="ignore smaller components")
 
 
@@ -76,7 +76,7 @@ def settings(args):
 
 
 def measurer(args, cfg, pre):
-    """callable(gray, cfg) -> objects for the chosen engine."""
+    """callable(gray, cfg) -> objects for the chosen engine, once the engine's limits accept cfg."""
     if args.engine == "float":
         remc = load_matrix(args.remc) if args.remc else None
         levels = number_pair(args.levels, "--levels", "LO,HI (two gray levels)") if args.levels else None
@@ -86,6 +86,8 @@ def measurer(args, cfg, pre):
     if args.mode != "binary" or args.remc or args.levels:
         raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")
     from .. import engines               # the fixed-point model and the core simulations load on demand
+    from ..fixed.params import Params
+    engines.check_core(cfg, Params())
     return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre)
 
 

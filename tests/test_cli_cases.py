@@ -1,5 +1,6 @@
 """Every command as a user meets it, one table of cases: clean refusals (one line on stderr, exit 2, the
-limit named), batches that go on past a bad image, image formats, JSON that is always JSON."""
+limit named), batches that go on past a bad image, image formats, the trust rule in the output, JSON that
+is always JSON."""
 
 import json
 from dataclasses import dataclass
@@ -47,9 +48,40 @@ def check_float_image(out, files, tmp):
     assert doc["bit_depth"] == 32 and [o["moments"] for o in doc["objects"]] == [want["moments"]]
 
 
+def check_all_part(out, files, tmp):
+    (doc,) = strict_json(out)
+    (obj,) = doc["objects"]
+    assert doc["status"] == [] and "border" in obj["status"] and obj["bbox"] == [0, 0, 119, 89]
+
+
+def check_table_trust(out, files, tmp):
+    """The table says ok only for a full answer: the part cut by the border has a rotation, but no ok."""
+    rows = [line.split() for line in out.splitlines() if line.split()[0].isdigit()]
+    assert [r[-1] for r in rows] == ["ok", "border"] and rows[1][-2] != "-"
+
+
+def check_touching(out, files, tmp):
+    (doc,) = strict_json(out)
+    (obj,) = doc["objects"]
+    assert "mismatch" in obj["status"] and obj["rotation_deg"] is not None
+
+
 def check_zero_weights(out, files, tmp):
     (doc,) = strict_json(out)
     assert [o["status"] for o in doc["objects"]] == [["empty"]] and doc["objects"][0]["centroid"] is None
+
+
+def check_sort(out, files, tmp):
+    (doc,) = strict_json(out)
+    rows = {r["shape"]: r for r in doc["parts"]}
+    assert rows["plate"]["placed"] and abs(rows["plate"]["residual"]) < 0.5
+    for shape, flag in (("key", "border"), ("rectangle", "centrosymmetric")):
+        assert not rows[shape]["placed"] and rows[shape]["rotation"] is None and flag in rows[shape]["reason"]
+    assert doc["unsorted"] == 2 and doc["failed"] == 0
+
+
+def check_wide_part(out, files, tmp):
+    assert [d["image"] for d in strict_json(out)] == [str(files["plate"])]
 
 
 @dataclass
@@ -93,9 +125,12 @@ CASES = [
     Case("pose-error-unwritable", "pose-error --out /proc/lirs", 2, ("cannot use /proc/lirs",)),
     Case("bench-unwritable", "bench --repeats 1 --width 200 --height 200 --size 100 --json /proc/lirs.json", 2,
          ("cannot write /proc/lirs.json",)),
+    Case("reference-cut", "measure {plate} --reference {cut}", 2, ("no whole part",)),
     # batches go on past a bad image and exit 2 at the end
     Case("batch", "measure {plate} {tmp}/missing.png {garbage} {ref} --json", 2,
          ("missing.png: No such file", "cannot decode image"), check_batch),
+    Case("batch-core-limit", "measure {wide} {plate} --engine fixed --json", 2,
+         ("2049x20 px, larger than the core's MAX_W x MAX_H = 2048x2048",), check_wide_part),
     # images
     Case("twelve-bit", "measure {p12} --json", 0, (), check_twelve_bit),
     Case("stated-depth", "measure {p12} --json --bit-depth 16", 1, (), check_stated_depth),
@@ -104,8 +139,13 @@ CASES = [
     Case("float-range", "measure {float255}", 2, ("as 0.0 black to 1.0 white",)),
     Case("multi-page", "measure {pages}", 2, ("has 2 pages",)),
     Case("signed-pixels", "measure {signed}", 2, ("int16 pixels",)),
+    Case("all-part", "measure {white} --json", 0, (), check_all_part),
     # the trust rule in what the commands print and do
+    Case("table-trust", "measure {ref} {cut} --ref-angle 0", 0, (), check_table_trust),
+    Case("touching-parts", "measure {touching} --reference {ref} --json", 0, (), check_touching),
+    Case("touching-parts-fixed", "measure {touching} --reference {ref} --json --engine fixed", 0, (), check_touching),
     Case("zero-weights", "measure {plate} --mode subpixel --levels 250,255 --json", 0, (), check_zero_weights),
+    Case("sort-full-answers-only", "sort --scene {scene} --json", 0, (), check_sort),
 ]
 
 
@@ -121,6 +161,14 @@ def files(tmp_path_factory):
     plate = render(Scene(500, 400, [Placement("plate", 251.3, 198.6, 10.0, 300)]))[0]
     image("plate", plate)
     image("ref", render(Scene(500, 400, [Placement("plate", 240.0, 210.0, 0.0, 300)]))[0])
+    image("cut", render(Scene(500, 400, [Placement("plate", 420.0, 200.0, 0.0, 300)]))[0])
+    image("white", np.full((90, 120), 255, np.uint8))
+    a = render(Scene(700, 400, [Placement("plate", 230, 200, 20, 300)]))[0]
+    b = render(Scene(700, 400, [Placement("plate", 470, 200, 160, 300)]))[0]
+    image("touching", np.maximum(a, b))
+    wide = np.zeros((40, 2100), np.uint8)
+    wide[10:30, 20:2069] = 220
+    image("wide", wide)
     image("p12", plate.astype(np.uint16) << 4)
     image("float01", plate.astype(np.float32) / 255, ".tif")
     image("float255", plate.astype(np.float32), ".tif")
@@ -135,6 +183,10 @@ def files(tmp_path_factory):
                        ("cs_nan", '{"cs_thr": NaN}')):
         f[name] = d / f"{name}.json"
         f[name].write_text(text)
+    scene = Scene(900, 600, [Placement("plate", 400, 300, 40, 280), Placement("key", 40, 300, 0, 300),
+                             Placement("rectangle", 720, 300, 20, 260)])
+    f["scene"] = d / "scene.json"
+    f["scene"].write_text(json.dumps(scene.to_dict()))
     return f
 
 

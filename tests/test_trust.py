@@ -1,8 +1,9 @@
-"""Engines that agree or refuse: the checks of every setting, in one place for every engine, and the
-limits of the core."""
+"""Trustworthy answers: the reference-shape check, engines that agree or refuse, the core's ROI limit, the
+all-part frame and the checks of every setting."""
 
 import math
 
+import numpy as np
 import pytest
 
 from lirs import engines, jsonio
@@ -12,9 +13,103 @@ from lirs.config import LirsConfig
 from lirs.errors import LirsError
 from lirs.fixed.params import Params
 from lirs.preprocess import PreprocessConfig, find_parts
+from lirs.raster import signed_area
 from lirs.scene import Placement, Scene, render
+from lirs.shapes import SHAPE_NAMES, SHAPE_SYMMETRY, get_shape
+from lirs.sweep import SweepSpec
 
+CFG = LirsConfig()
 PRE = PreprocessConfig()
+ANGLES = (7.0, 76.0, 145.0, 214.0, 283.0, 352.0)
+# shapes whose answer can be full: the check must tell them from anything else
+ASYMMETRIC = [s for s in SHAPE_NAMES if SHAPE_SYMMETRY[s] in ("none", "mirror")]
+
+
+def measurer(engine):
+    if engine in M.MODES:
+        return lambda gray: M.measure_image(gray, CFG, engine)
+    return lambda gray: engines.measure_image(gray, CFG, engine)
+
+
+def largest(objects):
+    return max(objects, key=lambda o: o["area"])
+
+
+def frame(shape, angle, size=300.0, canvas=640):
+    return render(Scene(canvas, canvas, [Placement(shape, canvas / 2 + 0.3, canvas / 2 - 0.2, angle, size)]))[0]
+
+
+# --- the reference-shape check --------------------------------------------------------------------------------
+
+NOISE_BLUR, TILT_8_8, TILT_12_6 = dict(noise=4.0, blur=0.8), dict(tilt=(8.0, 8.0)), dict(tilt=(12.0, -6.0))
+
+
+@pytest.mark.parametrize("engine,look", [
+    ("binary", NOISE_BLUR), ("binary", TILT_8_8), ("binary", TILT_12_6), ("subpixel", NOISE_BLUR),
+    ("subpixel", TILT_12_6), ("fixed", NOISE_BLUR), ("fixed", TILT_8_8),
+])
+def test_every_library_part_matches_its_own_reference(engine, look):
+    measure = measurer(engine)
+    for size in (120.0, 420.0):
+        for shape in SHAPE_NAMES:
+            spec = SweepSpec(shape=shape, size=size, width=640, height=640, **look)
+            ref = largest(measure(render(spec.scene(0.0))[0]))
+            for seed, angle in enumerate(ANGLES, 1):
+                spec = SweepSpec(shape=shape, size=size, width=640, height=640, seed=seed, **look)
+                (obj,) = M.flag_mismatch(measure(render(spec.scene(angle))[0]), ref)
+                assert "mismatch" not in obj["status"], (shape, size, angle)
+
+
+def touching_plates():
+    a = render(Scene(700, 400, [Placement("plate", 230, 200, 20, 300)]))[0]
+    b = render(Scene(700, 400, [Placement("plate", 470, 200, 160, 300)]))[0]
+    return np.maximum(a, b)
+
+
+def without_a_tenth(img, side):
+    """The part with a tenth of its area cut away from one side of the frame (side 0..3)."""
+    turned = np.rot90(img, side).copy()
+    share = np.cumsum((turned >= CFG.threshold).sum(axis=0)) / (turned >= CFG.threshold).sum()
+    turned[:, :int(np.searchsorted(share, 0.1)) + 1] = 30
+    return np.rot90(turned, -side).copy()
+
+
+@pytest.mark.parametrize("engine", ["binary", "fixed"])
+def test_touching_broken_and_wrong_parts_are_flagged(engine):
+    measure = measurer(engine)
+    ref = largest(measure(frame("plate", 0.0)))
+    (touching,) = M.flag_mismatch(measure(touching_plates()), ref)
+    assert M.MATCH_TOL["area"] < 1.0 and "mismatch" in touching["status"] and not M.full_answer(touching)
+    for shape in ASYMMETRIC:
+        whole = frame(shape, 0.0)
+        ref = largest(measure(whole))
+        for side in range(4):
+            assert "mismatch" in largest(M.flag_mismatch(measure(without_a_tenth(whole, side)), ref))["status"]
+    area = {s: abs(signed_area(get_shape(s, 300.0).rings)) for s in SHAPE_NAMES}
+    for other in SHAPE_NAMES:
+        ref = largest(measure(frame(other, 0.0)))
+        for shape in ASYMMETRIC:
+            if shape != other:
+                obj = largest(measure(frame(shape, 37.0, 300.0 * math.sqrt(area[other] / area[shape]))))
+                assert abs(obj["area"] / ref["area"] - 1) < 0.01
+                assert "mismatch" in M.flag_mismatch([obj], ref)[0]["status"], (other, shape)
+
+
+def test_mirror_image_of_a_chiral_part_is_flagged():
+    img = frame("l_bracket", 0.0)
+    ref = largest(M.measure_image(img, CFG))
+    assert "mismatch" in M.flag_mismatch(M.measure_image(np.ascontiguousarray(img[:, ::-1]), CFG), ref)[0]["status"]
+    assert "mismatch" not in M.flag_mismatch(M.measure_image(frame("l_bracket", 200.0), CFG), ref)[0]["status"]
+
+
+def test_signature_from_record_fields_equals_the_float_one():
+    img = render(Scene(700, 500, [Placement("key", 200, 250, 30, 250), Placement("l_bracket", 520, 240, 110, 260)]))[0]
+    for fl, fx in zip(M.measure_image(img, CFG), engines.measure_image(img, CFG, "fixed")):
+        a, b = M.signature(fl), M.signature(fx)
+        assert a["area"] == b["area"] and a["split"] == b["split"]
+        for k in ("spread", "anisotropy", "c21", "c30"):
+            assert abs(a[k] - b[k]) <= 1e-9 * abs(a[k])
+        assert abs(angle_diff(a["direction"], b["direction"])) < 0.01
 
 
 # --- engines that agree or refuse ----------------------------------------------------------------------------
@@ -59,3 +154,33 @@ def test_json_output_refuses_nan():
     assert jsonio.dumps({"a": [1.5, None]}) == '{"a": [1.5, null]}'
     with pytest.raises(LirsError, match="not a finite number"):
         jsonio.dumps({"a": math.nan})
+
+
+# --- frames --------------------------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("engine", ["binary", "subpixel", "fixed"])
+def test_all_part_frame_is_one_part_flagged_border(engine):
+    for shape in ((60, 80), (70, 70)):
+        (obj,) = measurer(engine)(np.full(shape, 255, np.uint8))
+        assert obj["bbox"] == [0, 0, shape[1] - 1, shape[0] - 1] and obj["area"] == shape[0] * shape[1]
+        assert "border" in obj["status"] and not M.full_answer(obj)
+    assert measurer(engine)(np.full((60, 80), 20, np.uint8)) == []
+
+
+@pytest.mark.parametrize("x0", [0, 1, 30])
+@pytest.mark.parametrize("width", [2047, 2048])
+def test_core_measures_parts_up_to_its_frame_size(width, x0):
+    img = np.zeros((40, 2100), np.uint8)
+    img[10:31, x0:x0 + width] = 200
+    cfg = LirsConfig(min_area=0)
+    (fl,) = M.measure_image(img, cfg)
+    (fx,) = engines.measure_image(img, cfg, "fixed")
+    assert fx["moments"] == fl["moments"] and fx["bbox"] == fl["bbox"] == [x0, 10, x0 + width - 1, 30]
+    assert fx["status"] == fl["status"] == (["border", "centrosymmetric"] if x0 == 0 else ["centrosymmetric"])
+
+
+def test_core_refuses_a_larger_part_by_its_own_size():
+    img = np.zeros((40, 2100), np.uint8)
+    img[10:31, 20:2069] = 200
+    with pytest.raises(LirsError, match=r"2049x21 px, larger than the core's MAX_W x MAX_H = 2048x2048"):
+        engines.measure_image(img, LirsConfig(min_area=0), "fixed")

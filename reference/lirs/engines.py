@@ -17,7 +17,6 @@ from .fixed.core import Core
 from .fixed.layout import FLAGS
 from .fixed.params import ANGLE_W, CENT_FRAC, Params
 from .fixed.post import unpack
-from .measure import reference_angle
 from .moments import NAMES, shift
 from .preprocess import PreprocessConfig, find_parts
 
@@ -124,6 +123,28 @@ def run_events(engine, events, params):
     raise LirsError(f"unknown engine {engine!r} (choose from float, {', '.join(ENGINES)})")
 
 
+def _trimmed(n, before, length, limit):
+    """Slice of a ROI axis of n pixels (part of `length` after `before` margin pixels) no longer than limit."""
+    excess = max(n - limit, 0)
+    after = min(excess, n - before - length)         # trim the margin after the part first
+    return slice(excess - after, n - after)
+
+
+def fit_roi(part, params):
+    """(rows, cols) slices of the part's padded ROI that fit the core's MAX_W x MAX_H frame.
+
+    The padding stays only where the frame has room for it, so a part of up to MAX_W x MAX_H pixels is
+    measured; without padding on a side, the core flags border for a part that may not touch the image's.
+    """
+    x0, y0, x1, y1 = part.bbox
+    w, h = x1 - x0 + 1, y1 - y0 + 1
+    if w > params.MAX_W or h > params.MAX_H:
+        raise LirsError(f"part at ({x0}, {y0}) is {w}x{h} px, larger than the core's "
+                        f"MAX_W x MAX_H = {params.MAX_W}x{params.MAX_H}")
+    return (_trimmed(part.mask.shape[0], y0 - part.origin[1], h, params.MAX_H),
+            _trimmed(part.mask.shape[1], x0 - part.origin[0], w, params.MAX_W))
+
+
 def measure_parts(parts, cfg, engine, pre, params=None):
     """One object per part, measured by the engine: each part's ROI is one frame."""
     params = params or Params()
@@ -131,28 +152,25 @@ def measure_parts(parts, cfg, engine, pre, params=None):
     events, origins = [], []
     for part in parts:
         img, thr, polarity = roi_frame(part, cfg, pre)
-        h, w = img.shape
-        if w > params.MAX_W or h > params.MAX_H:
-            raise LirsError(f"part at {part.bbox[:2]} is {w}x{h} px, larger than the core's {params.MAX_W}x{params.MAX_H}")
+        rows, cols = fit_roi(part, params)
         regs = registers(cfg, thr)
         regs["CTRL"] = int(polarity == "dark")
-        events += frame_events(img, regs)
-        origins.append(part.origin)
+        events += frame_events(img[rows, cols], regs)
+        origins.append((part.origin[0] + cols.start, part.origin[1] + rows.start))
     words, extras = run_events(engine, events, params) if events else ([], [])
     if len(words) != len(parts):
         raise LirsError(f"engine {engine} returned {len(words)} records for {len(parts)} parts")
     alpha = registers(cfg)["ALPHA"]
     objects = [record_object(unpack(w), o, alpha) for w, o in zip(words, origins)]
-    for obj, extra in zip(objects, extras):
+    for obj, extra, part in zip(objects, extras, parts):
         obj["core"] = extra
+        if "border" in obj["status"] and not part.border:    # the edge of a ROI trimmed by fit_roi
+            obj["status"].remove("border")
     return objects
 
 
-def measure_image(gray, cfg=None, engine="fixed", pre=None, reference=None):
-    """Objects of every part in a gray image; rotation against cfg.ref_angle_deg or a reference image."""
+def measure_image(gray, cfg=None, engine="fixed", pre=None):
+    """Objects of every part in a gray image, rotation against cfg.ref_angle_deg."""
     cfg = cfg or LirsConfig()
     pre = pre or PreprocessConfig()
-    if reference is not None:
-        ref = reference_angle(measure_image(reference, cfg, engine, pre))
-        cfg = LirsConfig(**{**cfg.to_dict(), "ref_angle_deg": ref})
     return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre)

@@ -5,8 +5,14 @@ self-overlap (3.2.1) -> separation lines through the centroid at theta + n*alpha
 area (3.2.2) -> direction vector from the centroid to the smaller side's centroid -> rotation angle (3.2.3).
 "binary" mode weighs mask pixels by 1; "subpixel" mode weighs pixels by their gray level and splits the pixels
 a separation line cuts by the exact area of the pixel square on each side.
+
+The trust rule (README, SPEC 6.3): an object is a full 360-degree answer only when it has a rotation and
+no status flag at all. Against a reference part, a part whose area or rotation-invariant shape signature
+differs beyond MATCH_TOL is flagged mismatch; the signature comes from the moments and the LIRS split
+areas, fields that every engine reports.
 """
 
+import cmath
 import math
 
 import cv2
@@ -19,6 +25,11 @@ from .errors import LirsError
 from .preprocess import PreprocessConfig, find_parts
 
 MODES = ("binary", "subpixel")
+# Largest signature differences from the reference part (signature_distance). Every part of the shape
+# library matches its own reference within them at any rotation, with noise 4 and blur 0.8 and through
+# cameras tilted by (8, 8) and (12, -6) degrees; touching parts, a part missing a tenth of its area and
+# another part do not (README, "The trust rule").
+MATCH_TOL = {"area": 0.10, "second": 0.12, "third": 0.08, "split": 0.03}
 PAD = 4                  # roi margin around a part, for the background level and the sub-pixel edge ring
 _DISK3 = np.ones((3, 3), np.uint8)
 _DISK5 = np.ones((5, 5), np.uint8)
@@ -201,25 +212,80 @@ def measure_part(part, cfg, mode="binary", remc=None, levels=None, ref_deg=None)
     return obj
 
 
-def reference_angle(objects):
-    """Direction of the largest measurable object: the pose that counts as rotation 0."""
-    objs = [o for o in objects if o["direction_deg"] is not None]
+def full_answer(obj):
+    """The trust rule: a full 360-degree answer has a rotation and no flag (border, mismatch, ...) at all."""
+    return obj["rotation_deg"] is not None and not obj["status"]
+
+
+def reference_object(objects):
+    """The part of a reference image that defines rotation 0 and the reference shape: its largest whole
+    part with a direction (a part cut by the border or flagged otherwise is no reference)."""
+    objs = [o for o in objects if o["direction_deg"] is not None and set(o["status"]) <= {"centrosymmetric"}]
     if not objs:
-        raise LirsError("the reference image has no part with a measurable direction")
-    return max(objs, key=lambda o: o["area"])["direction_deg"]
+        raise LirsError("the reference image has no whole part with a measurable direction")
+    return max(objs, key=lambda o: o["area"])
+
+
+def signature(obj):
+    """Rotation-invariant shape quantities of an object, from its raw moments and LIRS split areas.
+
+    spread (mu20 + mu02) / A^2 and anisotropy |(mu20 - mu02) + 2i mu11| / A^2 are the second-order
+    invariants; c21 and c30, the third-order complex moments in screen coordinates divided by A^2.5, are
+    compared by magnitude. Where both parts have a full 360-degree direction, c21 is compared by its angle
+    to the direction too, which tells a part from its mirror image and a direction turned by 180 degrees,
+    and so is the split (without a direction, the separation line is arbitrary).
+    """
+    mu = mom.central_moments(obj["moments"])
+    a = mu["mu00"]
+    direction = None if "centrosymmetric" in obj["status"] else obj["direction_deg"]
+    areas = obj["lirs"]["areas"] if direction is not None else None
+    return {"area": a, "spread": (mu["mu20"] + mu["mu02"]) / a ** 2,
+            "anisotropy": math.hypot(mu["mu20"] - mu["mu02"], 2 * mu["mu11"]) / a ** 2,
+            # screen y points up: the screen moments are the conjugates of the image ones
+            "c21": complex(mu["mu30"] + mu["mu12"], -(mu["mu21"] + mu["mu03"])) / a ** 2.5,
+            "c30": complex(mu["mu30"] - 3 * mu["mu12"], mu["mu03"] - 3 * mu["mu21"]) / a ** 2.5,
+            "direction": direction, "split": areas[0] / a if areas else None}
+
+
+def signature_distance(s, r):
+    """Differences of signature s from the reference signature r, each to be compared with MATCH_TOL:
+    relative area; second-order invariants over r's spread, third-order ones over its spread^1.5 (the
+    scale of each order); the smaller LIRS side's share of the area."""
+    if s["direction"] is None or r["direction"] is None:
+        c21, c21_ref = abs(s["c21"]), abs(r["c21"])
+    else:
+        c21 = s["c21"] * cmath.exp(-1j * math.radians(s["direction"]))
+        c21_ref = r["c21"] * cmath.exp(-1j * math.radians(r["direction"]))
+    return {"area": abs(s["area"] / r["area"] - 1.0),
+            "second": max(abs(s["spread"] - r["spread"]), abs(s["anisotropy"] - r["anisotropy"])) / r["spread"],
+            "third": max(abs(c21 - c21_ref), abs(abs(s["c30"]) - abs(r["c30"]))) / r["spread"] ** 1.5,
+            "split": 0.0 if s["split"] is None or r["split"] is None else abs(s["split"] - r["split"])}
+
+
+def flag_mismatch(objects, ref):
+    """Add mismatch to every object whose signature differs from the reference object's beyond MATCH_TOL."""
+    r = signature(ref)
+    for obj in objects:
+        if obj["area"] > 0:
+            d = signature_distance(signature(obj), r)
+            if any(d[k] > MATCH_TOL[k] for k in MATCH_TOL):
+                obj["status"].append("mismatch")
+    return objects
 
 
 def measure_image(gray, cfg, mode="binary", remc=None, pre=PreprocessConfig(), reference=None, levels=None):
     """Measure every part of a gray frame; [] when there is none.
 
-    reference: None (use cfg.ref_angle_deg) or a gray image whose largest part defines rotation 0.
+    reference: None (use cfg.ref_angle_deg) or a gray image whose largest whole part defines rotation 0
+    and the shape every part is checked against (flag mismatch).
     levels: (background, part) gray levels for sub-pixel weights; None estimates them per part.
     """
     if mode not in MODES:
         raise LirsError(f"mode must be one of {', '.join(MODES)}, not {mode!r}")
     if levels is not None:
         check_levels(levels)
-    ref = None if reference is None else reference_angle(measure_image(reference, cfg, mode, remc, pre,
-                                                                       levels=levels))
+    ref = None if reference is None else reference_object(measure_image(reference, cfg, mode, remc, pre,
+                                                                        levels=levels))
     parts = find_parts(gray, cfg, pre, pad=PAD if mode == "subpixel" else 0)
-    return [measure_part(p, cfg, mode, remc, levels, ref) for p in parts]
+    objects = [measure_part(p, cfg, mode, remc, levels, None if ref is None else ref["direction_deg"]) for p in parts]
+    return objects if ref is None else flag_mismatch(objects, ref)

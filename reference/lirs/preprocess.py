@@ -110,12 +110,13 @@ def merged_boxes(b, min_blob):
 def find_parts(gray, cfg, pre=PreprocessConfig(), pad=0):
     """One Part per 8-connected component of at least pre.min_blob pixels, top to bottom, left to right.
 
-    `pad` grows each roi beyond the component's bbox (clipped to the image). An empty or constant frame
-    gives [] (the caller reports it).
+    `pad` grows each roi beyond the component's bbox (clipped to the image). A frame with no part pixel
+    gives [] (the caller reports it); a frame that is all part gives one part, flagged border. Otsu finds
+    no threshold in a constant frame, which gives [] too.
     """
     check_gray(gray)
     lo, hi, _, _ = cv2.minMaxLoc(gray)
-    if lo == hi:
+    if lo == hi and pre.threshold == "otsu":
         return []
     img = denoised(gray, pre)
     b, t = binarise(img, cfg, pre)

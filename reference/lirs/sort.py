@@ -3,28 +3,23 @@
 Every part of a scene is picked at its centroid and turned about it by the rotation that brings it to the
 target pose (eq. 7 generalised to 360 degrees with the LIRS direction). A part's pose is its direction
 relative to the direction of the same part at pose 0 (its template; recognition is taken from the scene,
-as the cell would get it from template matching). The result is checked by rendering each part at its new
-pose and measuring it again.
+as the cell would get it from template matching). The template is also the reference shape of the part
+(lirs.measure.flag_mismatch), and only a full answer (lirs.measure.full_answer) is acted on: any other part
+is left where it lies, with the reason. The result is checked by rendering each part at its new pose and
+measuring it again.
 """
 
 from dataclasses import replace
 
-from .angles import angle_diff, wrap180, wrap360
+from .angles import angle_diff, wrap360
+from .errors import LirsError
+from .measure import flag_mismatch, full_answer, reference_object
 from .scene import render
 from .sweep import main_object
 
 
 def _alone(scene, placement):
     return replace(scene, parts=[placement])
-
-
-def _pose(obj, template):
-    """(pose angle, period) of a measured part against its template, or (None, None)."""
-    if obj is None or obj["direction_deg"] is None or template is None or template["direction_deg"] is None:
-        return None, None
-    if "centrosymmetric" in obj["status"]:
-        return wrap180(obj["direction_deg"] - template["direction_deg"]), 180.0
-    return wrap360(obj["direction_deg"] - template["direction_deg"]), 360.0
 
 
 def _match(obj, truth_parts):
@@ -39,30 +34,41 @@ def _match(obj, truth_parts):
 def sort_scene(scene, target_deg, measure):
     """Per measured object: pick point, pose, rotation to apply and the check after the move.
 
-    measure(gray) -> objects. Returns (rows, image).
+    measure(gray) -> objects. Returns (rows, image, objects); a row's `placed` says whether the cell
+    turned the part, and `reason` why not.
     """
     gray, truth = render(scene)
+    objects = measure(gray)
     rows = []
-    for obj in measure(gray):
-        row = dict(bbox=obj["bbox"], pick=obj["centroid"], status=list(obj["status"]), part=None, shape=None,
-                   pose=None, rotation=None, after=None, residual=None, true_residual=None)
+    for obj in objects:
+        row = dict(bbox=obj["bbox"], pick=obj["centroid"], status=obj["status"], part=None, shape=None,
+                   pose=None, rotation=None, after=None, residual=None, true_residual=None, placed=False,
+                   reason=None)
         rows.append(row)
         i = _match(obj, truth["parts"])
         if i is None:
-            row["status"].append("unmatched")
+            obj["status"].append("unmatched")
+            row["reason"] = "matches no part of the scene"
             continue
         part = scene.parts[i]
         row["part"], row["shape"] = i, part.shape
-        template = main_object(measure(render(_alone(scene, replace(part, angle_deg=0.0)))[0]))
-        pose, period = _pose(obj, template)
-        if pose is None:
+        if full_answer(obj):
+            try:
+                template = reference_object(measure(render(_alone(scene, replace(part, angle_deg=0.0)))[0]))
+            except LirsError:
+                row["reason"] = "its template has no measurable direction"
+                continue
+            flag_mismatch([obj], template)
+        if not full_answer(obj):
+            row["reason"] = "not a full answer: " + (" ".join(obj["status"]) or "no rotation")
             continue
-        rotation = wrap360(target_deg - pose) if period == 360.0 else wrap180(target_deg - pose)
+        pose = wrap360(obj["direction_deg"] - template["direction_deg"])
+        rotation = wrap360(target_deg - pose)
         moved = replace(part, angle_deg=part.angle_deg + rotation)
-        after, _ = _pose(main_object(measure(render(_alone(scene, moved))[0])), template)
-        row.update(pose=pose, rotation=rotation, period=period,
-                   true_residual=angle_diff(moved.angle_deg, target_deg, period))
-        if after is not None:
-            row.update(after=after, residual=angle_diff(after, target_deg, period))
-    return rows, gray
-
+        row.update(pose=pose, rotation=rotation, placed=True,
+                   true_residual=angle_diff(moved.angle_deg, target_deg))
+        after = main_object(measure(render(_alone(scene, moved))[0]))
+        if after is not None and full_answer(after):
+            row["after"] = wrap360(after["direction_deg"] - template["direction_deg"])
+            row["residual"] = angle_diff(row["after"], target_deg)
+    return rows, gray, objects

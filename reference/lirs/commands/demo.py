@@ -50,16 +50,16 @@ def run(args):
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |")
     for engine in names:
         t0 = time.perf_counter()
-        rows, _ = sort_scene(scene, args.target, measurer(engine, cfg))
+        rows, _, _ = sort_scene(scene, args.target, measurer(engine, cfg))
         seconds = time.perf_counter() - t0
         for row in rows:
             part = None if row["part"] is None else scene.parts[row["part"]]
             if part is not None and row["pose"] is not None:
-                row["error"] = angle_diff(row["pose"], part.angle_deg % row["period"], row["period"])
+                row["error"] = angle_diff(row["pose"], part.angle_deg)
             fmt = lambda v: "-" if v is None else f"{v:.3f}"
             print(f"| {engine} | {row['shape']} | {fmt(part.angle_deg if part else None)} | {fmt(row['pose'])} | "
                   f"{fmt(row.get('error'))} | {fmt(row['rotation'])} | {fmt(row['residual'])} | "
-                  f"{' '.join(row['status']) or 'ok'} |")
+                  f"{'ok' if row['placed'] else 'left unsorted: ' + row['reason']} |")
         report["engines"][engine] = {"seconds": seconds, "parts": rows}
     jsonio.write(out / "demo_results.json", report)
     print(f"image, truth and results in {out}/")

@@ -11,7 +11,7 @@ from .. import jsonio
 from ..config import LirsConfig
 from ..errors import LirsError, error_line
 from ..imagefile import read_image
-from ..measure import MODES, check_levels, measure_image, reference_angle
+from ..measure import MODES, check_levels, flag_mismatch, full_answer, measure_image, reference_object
 from ..preprocess import PreprocessConfig
 from ..remc import load_matrix
 from . import number_pair
@@ -106,15 +106,17 @@ def table(doc):
         c = o["centroid"] or (None, None)
         lines.append(f"{i:>3} {','.join(map(str, o['bbox'])):<22} {o['area']:>10.1f} {_fmt(c[0], 11)} "
                      f"{_fmt(c[1], 9)} {_fmt(o['axis_deg'], 8)} {_fmt(o['direction_deg'], 9)} "
-                     f"{_fmt(o['rotation_deg'], 9)}  {' '.join(o['status']) or 'ok'}")
+                     f"{_fmt(o['rotation_deg'], 9)}  {'ok' if full_answer(o) else ' '.join(o['status'])}")
     return "\n".join(lines)
 
 
 def run(args):
     cfg, pre = settings(args)
     measure = measurer(args, cfg, pre)
+    ref = None
     if args.reference:
-        cfg = replace(cfg, ref_angle_deg=reference_angle(measure(read_image(args.reference, args.bit_depth)[0], cfg)))
+        ref = reference_object(measure(read_image(args.reference, args.bit_depth)[0], cfg))
+        cfg = replace(cfg, ref_angle_deg=ref["direction_deg"])
     elif args.ref_angle is not None:
         cfg = replace(cfg, ref_angle_deg=args.ref_angle)
     failed = empty = 0
@@ -122,6 +124,8 @@ def run(args):
         try:
             gray, depth = read_image(path, args.bit_depth)
             objs = measure(gray, cfg)
+            if ref is not None:
+                flag_mismatch(objs, ref)
             doc = {"image": path, "width": int(gray.shape[1]), "height": int(gray.shape[0]), "bit_depth": depth,
                    "engine": args.engine, "mode": args.mode, "status": [] if objs else ["empty"], "objects": objs}
             print(jsonio.dumps(doc) if args.json else table(doc), flush=True)
@@ -138,7 +142,8 @@ def register(sub):
                        description=__doc__)
     p.add_argument("images", nargs="+", metavar="IMAGE")
     ref = p.add_mutually_exclusive_group()
-    ref.add_argument("--reference", metavar="IMG", help="image whose largest part defines rotation 0")
+    ref.add_argument("--reference", metavar="IMG",
+                     help="image whose largest whole part defines rotation 0 and the shape every part must match")
     ref.add_argument("--ref-angle", type=float, metavar="DEG", help="direction of the reference pose")
     p.add_argument("--json", action="store_true", help="one JSON document per image")
     p.add_argument("--bit-depth", type=int, choices=range(8, 17), metavar="8..16",

@@ -29,23 +29,25 @@ def run(args):
         raise LirsError("--tol must be at least 0")
     cfg, pre = settings(args)
     measure = measurer(args, cfg, pre)
-    rows, gray = sort_scene(make_scene(args), args.target, lambda g: measure(g, cfg))
+    rows, _, _ = sort_scene(make_scene(args), args.target, lambda g: measure(g, cfg))
     failed = [r for r in rows if r["residual"] is not None and abs(r["residual"]) > args.tol]
+    unsorted = sum(not r["placed"] for r in rows)
     if args.json:
-        print(jsonio.dumps(dict(target_deg=args.target, tolerance_deg=args.tol, parts=rows, failed=len(failed))))
+        print(jsonio.dumps(dict(target_deg=args.target, tolerance_deg=args.tol, parts=rows, failed=len(failed),
+                                unsorted=unsorted)))
     else:
         print(f"target pose {args.target:g} deg, tolerance {args.tol:g} deg, {len(rows)} part(s)")
         print(f"{'#':>2} {'shape':<14} {'pick x':>9} {'pick y':>9} {'pose':>8} {'rotate':>8} {'after':>8} "
               f"{'residual':>9} {'true res':>9}  status")
         for i, r in enumerate(rows):
             pick = r["pick"] or (None, None)
-            note = " ".join(r["status"]) or "ok"
-            if r["rotation"] is None and r["shape"]:
-                note += " (left unsorted: no measurable pose)"
+            note = "ok" if r["placed"] else f"left unsorted: {r['reason']}"
             print(f"{i:>2} {r['shape'] or '?':<14} {_f(pick[0], 9, 2)} {_f(pick[1], 9, 2)} {_f(r['pose'], 8)} "
                   f"{_f(r['rotation'], 8)} {_f(r['after'], 8)} {_f(r['residual'], 9, 4)} "
                   f"{_f(r['true_residual'], 9, 4)}  {note}")
         print(f"{len(failed)} part(s) beyond the tolerance" if failed else "all sorted parts within the tolerance")
+        if unsorted:
+            print(f"{unsorted} part(s) left unsorted")
     return 1 if failed else 0
 
 

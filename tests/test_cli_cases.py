@@ -71,6 +71,12 @@ def check_zero_weights(out, files, tmp):
     assert [o["status"] for o in doc["objects"]] == [["empty"]] and doc["objects"][0]["centroid"] is None
 
 
+def check_overlays(out, files, tmp):
+    for i in (0, 1):
+        img = cv2.imread(str(tmp / f"ov-{i}.png"))
+        assert img.shape == (400, 500, 3) and (img[:, :, 0] != img[:, :, 2]).any()
+
+
 def check_sort(out, files, tmp):
     (doc,) = strict_json(out)
     rows = {r["shape"]: r for r in doc["parts"]}
@@ -78,6 +84,15 @@ def check_sort(out, files, tmp):
     for shape, flag in (("key", "border"), ("rectangle", "centrosymmetric")):
         assert not rows[shape]["placed"] and rows[shape]["rotation"] is None and flag in rows[shape]["reason"]
     assert doc["unsorted"] == 2 and doc["failed"] == 0
+
+
+def check_demo(out, files, tmp):
+    for engine in ("float", "fixed"):
+        img = cv2.imread(str(tmp / "demo" / f"overlay_{engine}.png"))
+        assert img.shape == (400, 600, 3)
+    report = json.loads((tmp / "demo" / "demo_results.json").read_text(), parse_constant=refuse)
+    assert [len(report["engines"][e]["parts"]) for e in ("float", "fixed")] == [2, 2]
+    assert "| fixed | plate |" in out
 
 
 def check_wide_part(out, files, tmp):
@@ -125,6 +140,8 @@ CASES = [
     Case("pose-error-unwritable", "pose-error --out /proc/lirs", 2, ("cannot use /proc/lirs",)),
     Case("bench-unwritable", "bench --repeats 1 --width 200 --height 200 --size 100 --json /proc/lirs.json", 2,
          ("cannot write /proc/lirs.json",)),
+    Case("overlay-extension", "measure {plate} --overlay {tmp}/o.txt", 2, ("unknown image extension",)),
+    Case("overlay-unwritable", "measure {plate} --overlay /proc/lirs/o.png", 2, ("cannot write image",)),
     Case("reference-cut", "measure {plate} --reference {cut}", 2, ("no whole part",)),
     # batches go on past a bad image and exit 2 at the end
     Case("batch", "measure {plate} {tmp}/missing.png {garbage} {ref} --json", 2,
@@ -145,7 +162,9 @@ CASES = [
     Case("touching-parts", "measure {touching} --reference {ref} --json", 0, (), check_touching),
     Case("touching-parts-fixed", "measure {touching} --reference {ref} --json --engine fixed", 0, (), check_touching),
     Case("zero-weights", "measure {plate} --mode subpixel --levels 250,255 --json", 0, (), check_zero_weights),
+    Case("overlay", "measure {plate} {cut} --overlay {tmp}/ov.png", 0, (), check_overlays),
     Case("sort-full-answers-only", "sort --scene {scene} --json", 0, (), check_sort),
+    Case("demo", "demo --scene {small_scene} --engines float,fixed --out {tmp}/demo", 0, (), check_demo),
 ]
 
 
@@ -187,6 +206,10 @@ def files(tmp_path_factory):
                              Placement("rectangle", 720, 300, 20, 260)])
     f["scene"] = d / "scene.json"
     f["scene"].write_text(json.dumps(scene.to_dict()))
+    small = Scene(600, 400, [Placement("plate", 170, 200, 40, 240), Placement("l_bracket", 440, 200, 130, 220)],
+                  noise_sigma=2.0, blur_sigma=0.6)
+    f["small_scene"] = d / "small_scene.json"
+    f["small_scene"].write_text(json.dumps(small.to_dict()))
     return f
 
 

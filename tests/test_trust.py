@@ -1,12 +1,12 @@
 """Trustworthy answers: the reference-shape check, engines that agree or refuse, the core's ROI limit, the
-all-part frame and the checks of every setting."""
+all-part frame, the annotated overlay and the checks of every setting."""
 
 import math
 
 import numpy as np
 import pytest
 
-from lirs import engines, jsonio
+from lirs import engines, jsonio, overlay
 from lirs import measure as M
 from lirs.angles import angle_diff
 from lirs.config import LirsConfig
@@ -184,3 +184,28 @@ def test_core_refuses_a_larger_part_by_its_own_size():
     img[10:31, 20:2069] = 200
     with pytest.raises(LirsError, match=r"2049x21 px, larger than the core's MAX_W x MAX_H = 2048x2048"):
         engines.measure_image(img, LirsConfig(min_area=0), "fixed")
+
+
+# --- the overlay ---------------------------------------------------------------------------------------------
+
+def test_overlay_draws_every_part_and_marks_the_untrusted_one():
+    img = render(Scene(700, 420, [Placement("key", 220, 210, 30, 250), Placement("plate", 640, 210, 90, 250)]))[0]
+    cut, good = sorted(M.measure_image(img, CFG), key=lambda o: -o["bbox"][0])
+    assert M.full_answer(good) and cut["status"] == ["border"]
+    out = overlay.draw(img, [good, cut])
+    assert out.shape == img.shape + (3,)
+    x0, y0, x1, y1 = good["bbox"]
+    assert tuple(out[y0, (x0 + x1) // 2]) == overlay.BOX and tuple(out[y1, x0]) == overlay.BOX
+    cx, cy = good["centroid"]
+    assert tuple(out[round(cy), round(cx)]) == overlay.CENTROID
+    # along the direction arrow and along the separation line (anti-aliased), beyond the centroid's dot
+    for deg, colour in ((good["direction_deg"], overlay.ARROW), (good["lirs"]["line_deg"], overlay.LINE)):
+        x, y = cx + 30 * math.cos(math.radians(deg)), cy - 30 * math.sin(math.radians(deg))
+        assert np.abs(out[round(y), round(x)].astype(int) - colour).max() < 80, deg
+    x0, y0, x1, y1 = cut["bbox"]
+    assert tuple(out[y0 + 1, (x0 + x1) // 2]) == overlay.UNTRUSTED           # the thick box
+    for obj, tinted in ((cut, True), (good, False)):
+        x0, y0, x1, y1 = obj["bbox"]
+        ys, xs = np.nonzero(img[y0 + 5:y1 - 4, x0 + 5:x1 - 4] == 30)       # background inside the box
+        b, g, r = (int(v) for v in out[y0 + 5 + ys[0], x0 + 5 + xs[0]])
+        assert (r > g + 40 and r > b + 40) if tinted else (b == g == r == 30)

@@ -1,9 +1,10 @@
-"""lirs demo: the sorting cell of section 5 on the bundled scene, measured by every engine."""
+"""lirs demo: the sorting cell of section 5 on the bundled scene, measured by every engine; beside the
+table, one annotated image per engine (lirs.overlay)."""
 
 import time
 from pathlib import Path
 
-from .. import jsonio
+from .. import jsonio, overlay
 from ..angles import angle_diff
 from ..config import LirsConfig
 from ..errors import LirsError
@@ -17,7 +18,7 @@ SCENE = Path(__file__).resolve().parents[1] / "data" / "demo_scene.json"
 
 def register(sub):
     p = sub.add_parser("demo", help="sort the bundled scene with every engine and compare with the truth")
-    p.add_argument("--out", default="build/demo", help="folder for the image, its truth and the results")
+    p.add_argument("--out", default="build/demo", help="folder for the image, its truth, the overlays and the results")
     p.add_argument("--scene", default=str(SCENE), help="scene JSON (default: the bundled one)")
     p.add_argument("--engines", default="float,subpixel,fixed,rtl",
                    help="comma-separated: float (binary), subpixel (float, gray-level moments), fixed, rtl, hls")
@@ -50,7 +51,7 @@ def run(args):
     print("| --- | --- | ---: | ---: | ---: | ---: | ---: | --- |")
     for engine in names:
         t0 = time.perf_counter()
-        rows, _, _ = sort_scene(scene, args.target, measurer(engine, cfg))
+        rows, _, objects = sort_scene(scene, args.target, measurer(engine, cfg))
         seconds = time.perf_counter() - t0
         for row in rows:
             part = None if row["part"] is None else scene.parts[row["part"]]
@@ -60,6 +61,7 @@ def run(args):
             print(f"| {engine} | {row['shape']} | {fmt(part.angle_deg if part else None)} | {fmt(row['pose'])} | "
                   f"{fmt(row.get('error'))} | {fmt(row['rotation'])} | {fmt(row['residual'])} | "
                   f"{'ok' if row['placed'] else 'left unsorted: ' + row['reason']} |")
+        overlay.write(out / f"overlay_{engine}.png", gray, objects, [row["pose"] for row in rows])
         report["engines"][engine] = {"seconds": seconds, "parts": rows}
     jsonio.write(out / "demo_results.json", report)
-    print(f"image, truth and results in {out}/")
+    print(f"image, truth, overlay_ENGINE.png and results in {out}/")

@@ -6,11 +6,12 @@ status is then 2. Otherwise it is 1 when an image has no part, else 0.
 
 import sys
 from dataclasses import replace
+from pathlib import Path
 
-from .. import jsonio
+from .. import jsonio, overlay
 from ..config import LirsConfig
 from ..errors import LirsError, error_line
-from ..imagefile import read_image
+from ..imagefile import check_writable, read_image
 from ..measure import MODES, check_levels, flag_mismatch, full_answer, measure_image, reference_object
 from ..preprocess import PreprocessConfig
 from ..remc import load_matrix
@@ -110,9 +111,17 @@ def table(doc):
     return "\n".join(lines)
 
 
+def overlay_path(out, index, count):
+    """OUT itself for one image; OUT's stem numbered by the image's place in the list for several."""
+    out = Path(out)
+    return out if count == 1 else out.with_name(f"{out.stem}-{index}{out.suffix}")
+
+
 def run(args):
     cfg, pre = settings(args)
     measure = measurer(args, cfg, pre)
+    if args.overlay:
+        check_writable(args.overlay)
     ref = None
     if args.reference:
         ref = reference_object(measure(read_image(args.reference, args.bit_depth)[0], cfg))
@@ -120,7 +129,7 @@ def run(args):
     elif args.ref_angle is not None:
         cfg = replace(cfg, ref_angle_deg=args.ref_angle)
     failed = empty = 0
-    for path in args.images:
+    for i, path in enumerate(args.images):
         try:
             gray, depth = read_image(path, args.bit_depth)
             objs = measure(gray, cfg)
@@ -129,6 +138,8 @@ def run(args):
             doc = {"image": path, "width": int(gray.shape[1]), "height": int(gray.shape[0]), "bit_depth": depth,
                    "engine": args.engine, "mode": args.mode, "status": [] if objs else ["empty"], "objects": objs}
             print(jsonio.dumps(doc) if args.json else table(doc), flush=True)
+            if args.overlay:
+                overlay.write(overlay_path(args.overlay, i, len(args.images)), gray, objs)
         except LirsError as exc:
             print(error_line(args.command, exc), file=sys.stderr, flush=True)
             failed += 1
@@ -146,6 +157,8 @@ def register(sub):
                      help="image whose largest whole part defines rotation 0 and the shape every part must match")
     ref.add_argument("--ref-angle", type=float, metavar="DEG", help="direction of the reference pose")
     p.add_argument("--json", action="store_true", help="one JSON document per image")
+    p.add_argument("--overlay", metavar="OUT.png",
+                   help="write the image with every part annotated (several images: OUT-0.png, OUT-1.png, ...)")
     p.add_argument("--bit-depth", type=int, choices=range(8, 17), metavar="8..16",
                    help="bits of data in 16-bit images (default: 10, 12, 14 or 16, the fewest that hold the "
                         "largest value)")

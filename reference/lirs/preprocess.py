@@ -5,10 +5,17 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from .config import RANGES, Range, check_fields
 from .errors import LirsError
 
+# Opening or closing with a larger radius takes seconds per frame.
+MAX_RADIUS_PX = 64
+_RADIUS = Range(True, 0, MAX_RADIUS_PX, limit="a larger radius removes parts, not specks")
+_RANGES = {"open_px": _RADIUS, "close_px": _RADIUS,
+           "min_blob": Range(True, 1, 2 ** 31 - 1)}
 
-@dataclass
+
+@dataclass(frozen=True)
 class PreprocessConfig:
     denoise: str = "none"        # "none" | "median" | "gaussian" (3x3) before thresholding
     threshold: object = None     # None: LirsConfig.threshold; an int 0..255; or "otsu"
@@ -19,11 +26,9 @@ class PreprocessConfig:
     def __post_init__(self):
         if self.denoise not in ("none", "median", "gaussian"):
             raise LirsError(f"denoise must be none, median or gaussian, not {self.denoise!r}")
-        if self.threshold not in (None, "otsu") and not (isinstance(self.threshold, int)
-                                                        and 0 <= self.threshold <= 255):
-            raise LirsError(f"threshold must be 0..255 or 'otsu', not {self.threshold!r}")
-        if self.open_px < 0 or self.close_px < 0 or self.min_blob < 1:
-            raise LirsError("open_px and close_px must be >= 0 and min_blob >= 1")
+        if self.threshold not in (None, "otsu"):
+            RANGES["threshold"].check("threshold", self.threshold)
+        check_fields(self, _RANGES)
 
 
 @dataclass
@@ -105,12 +110,13 @@ def merged_boxes(b, min_blob):
 def find_parts(gray, cfg, pre=PreprocessConfig(), pad=0):
     """One Part per 8-connected component of at least pre.min_blob pixels, top to bottom, left to right.
 
-    `pad` grows each roi beyond the component's bbox (clipped to the image). An empty or constant frame
-    gives [] (the caller reports it).
+    `pad` grows each roi beyond the component's bbox (clipped to the image). A frame with no part pixel
+    gives [] (the caller reports it); a frame that is all part gives one part, flagged border. Otsu finds
+    no threshold in a constant frame, which gives [] too.
     """
     check_gray(gray)
     lo, hi, _, _ = cv2.minMaxLoc(gray)
-    if lo == hi:
+    if lo == hi and pre.threshold == "otsu":
         return []
     img = denoised(gray, pre)
     b, t = binarise(img, cfg, pre)
@@ -140,23 +146,3 @@ def find_parts(gray, cfg, pre=PreprocessConfig(), pad=0):
     for i, p in enumerate(parts):
         p.label = i + 1
     return parts
-
-
-def read_gray(path):
-    """An image file as 8-bit gray; LirsError (one line) when it cannot be read or decoded."""
-    try:
-        with open(path, "rb") as f:
-            data = f.read()
-    except OSError as exc:
-        raise LirsError(f"cannot read image {path}: {exc.strerror or exc}") from None
-    if not data:
-        raise LirsError(f"image file {path} is empty")
-    level = cv2.getLogLevel()
-    cv2.setLogLevel(0)                   # a corrupt file is reported here, not by the decoder's warnings
-    try:
-        gray = cv2.imdecode(np.frombuffer(data, np.uint8), cv2.IMREAD_GRAYSCALE)
-    finally:
-        cv2.setLogLevel(level)
-    if gray is None or gray.size == 0:
-        raise LirsError(f"cannot decode image {path} (corrupt or not an image)")
-    return gray

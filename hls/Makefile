@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # C simulation of the HLS core with g++ and the Xilinx ap_types headers.
 #   make -C hls                  build ../build/hls/lirs_hls
 #   make -C hls csim [VEC=dir]   check every case in dir (default: the quick suite, written by `lirs vectors`)

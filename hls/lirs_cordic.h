@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // normalize, cordic_vector, cordic_rotate and the angle roundings (SPEC.md section 5).
 #ifndef LIRS_CORDIC_H
 #define LIRS_CORDIC_H

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Top level: the streaming stage and the post-frame stage run concurrently (DATAFLOW). The token FIFO
 // holds one frame's line table while the post-frame stage works on the previous frame's: the two banks
 // of SPEC 3.4.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Top-level interface of the LIRS streaming core (hls/README.md, "Top-level interface").
 #ifndef LIRS_CORE_H
 #define LIRS_CORE_H

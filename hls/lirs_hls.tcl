@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Vitis HLS: C simulation, C synthesis, C/RTL co-simulation and IP export of lirs_core.
 #
 #   cd hls && vitis_hls -f lirs_hls.tcl

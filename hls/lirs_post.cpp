@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Post-frame stage (SPEC.md section 4): line_table's bank, then for every closed frame central_moments,
 // centroid, axis_angle, line_setup, table_walk (overlap and run_split), direction, c21 and result_pack.
 #include "lirs_cordic.h"
@@ -74,7 +75,7 @@ Central central_moments(const Moments& m) {
     r.b = n * m.m11 - m.m10 * m.m01;
     r.c = n * m.m02 - m.m01 * m.m01;
     r.t = r.a + r.c;
-    const ap_uint<2 * MW(0, 1) + 1> s2 = m.m10 * m.m10 + m.m01 * m.m01;
+    const ap_uint<2 * MW01 + 1> s2 = m.m10 * m.m10 + m.m01 * m.m01;
     const ap_uint<2 * NW> nn = n * n;
     r.re = nn * (m.m30 + m.m12) - n * (3 * m.m10 * m.m20 + 2 * m.m01 * m.m11 + m.m10 * m.m02) + 2 * m.m10 * s2;
     r.im = nn * (m.m21 + m.m03) - n * (2 * m.m10 * m.m11 + m.m01 * m.m20 + 3 * m.m01 * m.m02) + 2 * m.m01 * s2;
@@ -149,8 +150,8 @@ SETUP:
 
 struct Split {
     n_t np, nq;
-    ap_uint<MW(1, 0)> xp, xq;
-    ap_uint<MW(0, 1)> yp, yq;
+    ap_uint<MW10> xp, xq;
+    ap_uint<MW01> yp, yq;
 };
 
 // q = K // D and r = K - q D of the row being walked
@@ -307,8 +308,8 @@ struct Dir {
 Dir direction(const Split& sp, const Moments& m) {
     const bool q_small = sp.nq < sp.np;
     const n_t ns = q_small ? sp.nq : sp.np;
-    const ap_uint<MW(1, 0)> xs = q_small ? sp.xq : sp.xp;
-    const ap_uint<MW(0, 1)> ys = q_small ? sp.yq : sp.yp;
+    const ap_uint<MW10> xs = q_small ? sp.xq : sp.xp;
+    const ap_uint<MW01> ys = q_small ? sp.yq : sp.yp;
     const n_t n = m.m00;
     const ap_int<DIR_W> dx = n * xs - ns * m.m10;
     const ap_int<DIR_W> dy = ns * m.m01 - n * ys;  // screen y points up

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the streaming stage hands to the post-frame stage: the channels of the top-level DATAFLOW.
 #ifndef LIRS_STAGES_H
 #define LIRS_STAGES_H
@@ -21,16 +22,16 @@ struct Regs {
 };
 
 struct Moments {
-    ap_uint<MW(0, 0)> m00;
-    ap_uint<MW(1, 0)> m10;
-    ap_uint<MW(0, 1)> m01;
-    ap_uint<MW(2, 0)> m20;
-    ap_uint<MW(1, 1)> m11;
-    ap_uint<MW(0, 2)> m02;
-    ap_uint<MW(3, 0)> m30;
-    ap_uint<MW(2, 1)> m21;
-    ap_uint<MW(1, 2)> m12;
-    ap_uint<MW(0, 3)> m03;
+    ap_uint<MW00> m00;
+    ap_uint<MW10> m10;
+    ap_uint<MW01> m01;
+    ap_uint<MW20> m20;
+    ap_uint<MW11> m11;
+    ap_uint<MW02> m02;
+    ap_uint<MW30> m30;
+    ap_uint<MW21> m21;
+    ap_uint<MW12> m12;
+    ap_uint<MW03> m03;
 };
 
 // A closed frame: everything the post-frame stage needs besides the line table.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Streaming stage (SPEC.md section 3): frame_ctrl, binarize, moment_acc and the run side of line_table,
 // one beat per clock. Runs and line ends go to the post-frame stage as tokens, closed frames as Frame.
 #include "lirs_stages.h"
@@ -10,10 +11,10 @@ struct Line {
     len_t x;                  // beats of the line so far, saturating
     ap_uint<2 * XW> x2;       // x^2 and x^3 by finite differences (exact while x < MAX_W)
     ap_uint<3 * XW> x3;
-    ap_uint<SW(0)> s0;        // row sums s_p = sum of x^p over the line's part pixels
-    ap_uint<SW(1)> s1;
-    ap_uint<SW(2)> s2;
-    ap_uint<SW(3)> s3;
+    ap_uint<SW0> s0;        // row sums s_p = sum of x^p over the line's part pixels
+    ap_uint<SW1> s1;
+    ap_uint<SW2> s2;
+    ap_uint<SW3> s3;
     bool in_run;
     x_t xa;                   // first pixel of the open run
 };

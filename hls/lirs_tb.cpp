@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // lirs_hls [--check] CASE.vec: replays a golden-vector case (format: reference/lirs/fixed/vectors.py)
 // through lirs_core, with every register write and reset at its beat, and prints each record as
 // "record I W0 ... W33". With --check it compares every record field with the case's expected records;

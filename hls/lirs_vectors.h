@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Golden-vector cases for the C++ benches (the HLS runner and the Verilator harness): reading a case and
 // naming the record fields in which two records differ. Format: reference/lirs/fixed/vectors.py.
 #ifndef LIRS_VECTORS_H

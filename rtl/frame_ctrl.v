@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
 // frame_ctrl (SPEC 3.1) with binarize (3.2) folded in as one comparator: AXI4-Stream video framing,

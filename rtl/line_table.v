@@ -1,16 +1,16 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // line_table (SPEC 3.4): run extraction into a double-buffered table, and the bank allocator.
 //
-// Each bank holds a run table (MAX_RUNS x {xb, xa}) and a rowend table (MAX_H x runs stored in
-// lines 0..y), each as two simple dual-port RAM copies so that read ports A and B are independent.
+// Each bank holds a run table of MAX_RUNS x {y, xb, xa} in raster order, one simple dual-port RAM.
 // Separate RAMs per bank take the two writes of a SOF beat that cuts the open line of the previous
 // frame (other bank) and opens a one-pixel line of its own.
 //
-// Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (two
+// Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (three
 // cycles after the close event, when the last writes of moment_acc and of this table are done)
 // -> held by the post-frame stage (desc accepted) -> free (rd_release). Descriptors are issued in
-// frame order. The read ports address the bank of the descriptor accepted most recently (also in
-// the cycle of the accept); their data follows two cycles after the address (sdp_ram's data register).
+// frame order. The read port addresses the bank of the descriptor accepted most recently (also in
+// the cycle of the accept); its data follows two cycles after the address (sdp_ram's data register).
 module line_table #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
@@ -36,17 +36,12 @@ module line_table #(
     output reg                           desc_bank,
     output wire [$clog2(MAX_RUNS+1)-1:0] desc_n_runs,
     output wire                          desc_full,
-    input  wire [$clog2(MAX_H)-1:0]      rd_row_a,
-    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_a,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
-    output wire [2*$clog2(MAX_W)-1:0]    run_a,
-    input  wire [$clog2(MAX_H)-1:0]      rd_row_b,
-    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_b,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
-    output wire [2*$clog2(MAX_W)-1:0]    run_b,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
+    output wire [$clog2(MAX_H)+2*$clog2(MAX_W)-1:0] rd_data,
     input  wire                          rd_release    // the post-frame stage is done with its bank
 );
     localparam XW = $clog2(MAX_W);
+    localparam YW = $clog2(MAX_H);
     localparam RW = $clog2(MAX_RUNS + 1);
     localparam AW = $clog2(MAX_RUNS);                     // run-table address
     localparam [RW-1:0] LAST = MAX_RUNS[RW-1:0] - 1'b1;  // index of the last run that fits
@@ -71,7 +66,7 @@ module line_table #(
     end
 
     // Bank manager.
-    reg [1:0] busy, ready, closed;
+    reg [1:0] busy, ready, closing, closed;
     reg       post_bank;                                  // bank of the last accepted descriptor
     wire      accept = desc_valid & desc_ready;
     wire [1:0] released = {rd_release & post_bank, rd_release & ~post_bank};
@@ -85,6 +80,7 @@ module line_table #(
             busy      <= 2'b00;
             free_r    <= 1'b1;
             ready     <= 2'b00;
+            closing   <= 2'b00;
             closed    <= 2'b00;
             next_bank <= 1'b0;
             desc_bank <= 1'b0;
@@ -92,7 +88,8 @@ module line_table #(
         end else begin
             busy   <= busy_n;
             free_r <= ~busy_n[nbank_n];
-            closed <= ev_close;                           // the frame's last writes are in stage 2
+            closing <= ev_close;                          // the frame's last writes: this table's stage 2,
+            closed  <= closing;                           // moment_acc's snapshot a cycle later
             ready  <= (ready | closed) & ~({1'b0, accept} << desc_bank);
             next_bank <= nbank_n;
             if (accept) begin
@@ -102,26 +99,21 @@ module line_table #(
         end
     end
 
-    // Per bank: stage 1 registers the run to store and the line end (the beat's line is in bank
-    // ev_bank, the cut line in the other one); stage 2 counts and writes. A bank's counter is
+    // Per bank: stage 1 registers the run to store (the beat's line is in bank ev_bank, the cut line
+    // in the other one); stage 2 counts and writes. A bank's counter is
     // cleared when the post-frame stage releases it.
     wire [1:0] cur = {ev_bank, ~ev_bank};
     genvar k;
     generate
         for (k = 0; k < 2; k = k + 1) begin : bk
-            reg             wr, le;
-            reg [2*XW-1:0]  run;
-            reg [$clog2(MAX_H)-1:0] row;
+            reg             wr;
+            reg [YW+2*XW-1:0] run;
             always @(posedge clk) begin
-                if (rst) begin
+                if (rst)
                     wr <= 1'b0;
-                    le <= 1'b0;
-                end else begin
+                else
                     wr <= cur[k] ? wr_cur : wr_cut;
-                    le <= cur[k] ? ev_eol : ev_cut;
-                end
-                run <= cur[k] ? {xb_n, xa_n} : {xb, xa};
-                row <= cur[k] ? ev_y : ev_cut_y;
+                run <= cur[k] ? {ev_y, xb_n, xa_n} : {ev_cut_y, xb, xa};
             end
 
             reg  [RW-1:0] n_runs, n_next;                 // n_next = n_runs + 1
@@ -142,30 +134,17 @@ module line_table #(
                 end
             end
 
-            wire [2*XW-1:0] q_run_a, q_run_b;
-            wire [RW-1:0]   q_row_a, q_row_b;
-            sdp_ram #(.DEPTH(MAX_RUNS), .DW(2 * XW)) run_ram_a (
+            wire [YW+2*XW-1:0] q_run;
+            sdp_ram #(.DEPTH(MAX_RUNS), .DW(YW + 2 * XW)) run_ram (
                 .clk(clk), .we(store), .waddr(n_runs[AW-1:0]), .wdata(run),
-                .raddr(rd_run_a[AW-1:0]), .rdata(q_run_a));
-            sdp_ram #(.DEPTH(MAX_RUNS), .DW(2 * XW)) run_ram_b (
-                .clk(clk), .we(store), .waddr(n_runs[AW-1:0]), .wdata(run),
-                .raddr(rd_run_b[AW-1:0]), .rdata(q_run_b));
-            sdp_ram #(.DEPTH(MAX_H), .DW(RW)) row_ram_a (
-                .clk(clk), .we(le), .waddr(row), .wdata(after),
-                .raddr(rd_row_a), .rdata(q_row_a));
-            sdp_ram #(.DEPTH(MAX_H), .DW(RW)) row_ram_b (
-                .clk(clk), .we(le), .waddr(row), .wdata(after),
-                .raddr(rd_row_b), .rdata(q_row_b));
+                .raddr(rd_addr[AW-1:0]), .rdata(q_run));
         end
         if (RW > AW) begin : idx_msb
-            wire unused = &{1'b0, rd_run_a[RW-1], rd_run_b[RW-1]};   // run indices are < MAX_RUNS
+            wire unused = &{1'b0, rd_addr[RW-1]};                   // run indices are < MAX_RUNS
         end
     endgenerate
 
-    assign run_a       = post_bank ? bk[1].q_run_a : bk[0].q_run_a;
-    assign run_b       = post_bank ? bk[1].q_run_b : bk[0].q_run_b;
-    assign rowend_a    = post_bank ? bk[1].q_row_a : bk[0].q_row_a;
-    assign rowend_b    = post_bank ? bk[1].q_row_b : bk[0].q_row_b;
+    assign rd_data     = post_bank ? bk[1].q_run : bk[0].q_run;
     assign desc_n_runs = desc_bank ? bk[1].n_runs : bk[0].n_runs;
     assign desc_full   = desc_bank ? bk[1].full : bk[0].full;
 endmodule

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generated from reference/lirs/fixed/params.py by lirs.fixed.gen_layout; do not edit.
 `default_nettype none
 // The parameter ranges of SPEC section 1, checked at elaboration: every module with these parameters

@@ -1,6 +1,7 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // LIRS rotation-angle core (reference/SPEC.md): AXI4-Stream video in, one 34-word record per frame out,
-// configuration over AXI4-Lite. lirs_regs -> lirs_stream (streaming stage) -> post_engine (post-frame
+// configuration over AXI4-Lite. lirs_regs -> lirs_stream (streaming stage) -> post_frame (post-frame
 // stage); the two stages meet at a frame descriptor and the double-buffered line table.
 module lirs_core #(
     parameter MAX_W    = 2048,
@@ -95,9 +96,8 @@ module lirs_core #(
     wire [7:0]                desc_iter_limit;
     wire [16:0]               desc_eq_thr, desc_cs_thr, desc_iso_thr;
     wire [31:0]               desc_min_area;
-    wire [YW-1:0]             rd_row_a, rd_row_b;
-    wire [RW-1:0]             rowend_a, rowend_b, rd_run_a, rd_run_b;
-    wire [2*XW-1:0]           run_a, run_b;
+    wire [RW-1:0]             rd_addr;
+    wire [YW+2*XW-1:0]        rd_data;
 
     lirs_stream #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) stream (
         .clk(clk), .rst(rst),
@@ -117,11 +117,9 @@ module lirs_core #(
         .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
         .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
         .desc_ref_angle(desc_ref_angle),
-        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
-        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
-        .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
+        .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
-    post_engine #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) post (
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) post (
         .clk(clk), .rst(rst),
         .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
@@ -133,9 +131,7 @@ module lirs_core #(
         .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
         .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
         .desc_ref_angle(desc_ref_angle),
-        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
-        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
-        .rd_release(rd_release),
+        .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
         .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));
 

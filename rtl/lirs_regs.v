@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
 // AXI4-Lite register file (SPEC 6.1). Registers are decoded by 32-bit word (address bits [1:0] and

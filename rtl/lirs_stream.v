@@ -1,8 +1,9 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
 // The streaming stage (SPEC 3): frame_ctrl (with binarize) -> moment_acc and line_table.
 // Hands each closed frame to the post-frame stage as a descriptor (valid/ready, held stable while
-// not accepted) and serves the descriptor's bank of the line table on read ports A and B.
+// not accepted) and serves the descriptor's bank of the line table on its read port.
 module lirs_stream #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
@@ -54,14 +55,8 @@ module lirs_stream #(
     output wire [16:0]                   desc_iso_thr,
     output wire [31:0]                   desc_min_area,
     output wire [23:0]                   desc_ref_angle,
-    input  wire [$clog2(MAX_H)-1:0]      rd_row_a,
-    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_a,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
-    output wire [2*$clog2(MAX_W)-1:0]    run_a,
-    input  wire [$clog2(MAX_H)-1:0]      rd_row_b,
-    output wire [$clog2(MAX_RUNS+1)-1:0] rowend_b,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
-    output wire [2*$clog2(MAX_W)-1:0]    run_b,
+    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
+    output wire [$clog2(MAX_H)+2*$clog2(MAX_W)-1:0] rd_data,
     input  wire                          rd_release,
     output wire                          in_frame,
     output wire [31:0]                   dropped
@@ -69,18 +64,7 @@ module lirs_stream #(
     localparam XW = $clog2(MAX_W);
     localparam YW = $clog2(MAX_H);
 
-    // Parameter ranges (SPEC 1): an out-of-range value fails elaboration.
-    generate
-        if (MAX_W < 16 || MAX_W > 4096) begin : bad_MAX_W
-            invalid_parameter_MAX_W u();
-        end
-        if (MAX_H < 16 || MAX_H > 4096) begin : bad_MAX_H
-            invalid_parameter_MAX_H u();
-        end
-        if (MAX_RUNS < 2 || MAX_RUNS > 65535) begin : bad_MAX_RUNS
-            invalid_parameter_MAX_RUNS u();
-        end
-    endgenerate
+    lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_check ();
 
     wire          next_bank, next_free, alloc;
     wire          ev_sof, ev_bank, ev_pix, ev_part, ev_eol, ev_cut;
@@ -126,9 +110,7 @@ module lirs_stream #(
         .ev_close(ev_close), .alloc(alloc), .next_bank(next_bank), .next_free(next_free),
         .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
         .desc_n_runs(desc_n_runs), .desc_full(full),
-        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
-        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
-        .rd_release(rd_release)
+        .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release)
     );
 
     assign desc_flags = fc_flags | ({15'd0, full} << `LIRS_FLAG_TABLE_FULL);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generated from reference/lirs/fixed/params.py by lirs.fixed.gen_layout; do not edit.
 // Include inside a module with the parameters MAX_W, MAX_H and MAX_RUNS (their ranges are checked by
 // lirs_check_params): the contract constants and every width of SPEC section 2.

@@ -1,14 +1,15 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // moment_acc (SPEC 3.3): the ten raw moments m_pq = sum x^p y^q over the part pixels, p + q <= 3,
-// and the bounding box, one set per line-table bank.
+// and the bounding box, one snapshot per line-table bank.
 //
 // Multiplier-free: every term x^p y^q of the current pixel comes from finite differences, stepped
 // in x from pixel to pixel (accepted pixels of a line are x = 0, 1, 2, ...) and in y from line to
 // line, and each part pixel adds its terms to the accumulators of its frame's bank. This equals the
 // row-sum form of SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain
 // of at most MW(p,q) bits, and makes a frame's moments final two cycles after its last pixel, so
-// a line end or a frame end costs nothing. A bank's accumulators are cleared by the SOF that
-// allocates it.
+// a line end or a frame end costs nothing. The accumulators restart at each SOF; each bank keeps a
+// snapshot of its frame's.
 module moment_acc #(
     parameter MAX_W = 2048,
     parameter MAX_H = 2048
@@ -129,6 +130,62 @@ module moment_acc #(
         t_y3   <= y3;
     end
 
+    // One set of accumulators and one bounding box serve the open frame (pixels come one frame after
+    // the other; a SOF restarts them); a bank's snapshot copies them the cycle after each pixel of its
+    // frame, so after the frame it holds the frame's sums. The snapshots are flip-flops with an enable
+    // (no adders, no multiplexers); the moments are final three cycles after the last pixel.
+    reg [MW00-1:0] a00;
+    reg [MW10-1:0] a10;
+    reg [MW20-1:0] a20;
+    reg [MW30-1:0] a30;
+    reg [MW01-1:0] a01;
+    reg [MW11-1:0] a11;
+    reg [MW21-1:0] a21;
+    reg [MW02-1:0] a02;
+    reg [MW12-1:0] a12;
+    reg [MW03-1:0] a03;
+    wire           clr = |t_clr, hit = |t_hit;
+    reg [1:0]      upd;                                // the bank whose frame the last pixel updated
+    always @(posedge clk) begin
+        upd <= rst ? 2'b00 : t_clr | t_hit;
+        // a SOF is pixel (0, 0), whose only nonzero term is x^0 y^0 = 1
+        if (clr) begin
+            a00 <= {{(MW00 - 1){1'b0}}, t_part};
+            a10 <= 0; a20 <= 0; a30 <= 0;
+            a01 <= 0; a11 <= 0; a21 <= 0;
+            a02 <= 0; a12 <= 0;
+            a03 <= 0;
+        end else if (hit) begin
+            a00 <= a00 + 1'b1;
+            a10 <= a10 + {{(MW10 - XW){1'b0}}, t_x};
+            a20 <= a20 + {{(MW20 - 2 * XW){1'b0}}, t_x2};
+            a30 <= a30 + {{(MW30 - 3 * XW){1'b0}}, t_x3};
+            a01 <= a01 + {{(MW01 - YW){1'b0}}, t_y};
+            a11 <= a11 + {{(MW11 - XW - YW){1'b0}}, t_xy};
+            a21 <= a21 + {{(MW21 - 2 * XW - YW){1'b0}}, t_x2y};
+            a02 <= a02 + {{(MW02 - 2 * YW){1'b0}}, t_y2};
+            a12 <= a12 + {{(MW12 - XW - 2 * YW){1'b0}}, t_xy2};
+            a03 <= a03 + {{(MW03 - 3 * YW){1'b0}}, t_y3};
+        end
+    end
+
+    // Rows arrive in order: ymin is the first part pixel's row, ymax the last one's.
+    reg          a_any;
+    reg [XW-1:0] a_xmin, a_xmax;
+    reg [YW-1:0] a_ymin, a_ymax;
+    wire         first = ~a_any | clr;
+    always @(posedge clk) begin
+        if (hit) begin
+            a_any <= 1'b1;
+            if (first || t_x < a_xmin) a_xmin <= t_x;
+            if (first || t_x > a_xmax) a_xmax <= t_x;
+            if (first) a_ymin <= t_y;
+            a_ymax <= t_y;
+        end else if (clr) begin
+            a_any <= 1'b0;
+        end
+    end
+
     genvar k;
     generate
         for (k = 0; k < 2; k = k + 1) begin : bk
@@ -142,44 +199,13 @@ module moment_acc #(
             reg [MW02-1:0] m02;
             reg [MW12-1:0] m12;
             reg [MW03-1:0] m03;
-            always @(posedge clk) begin
-                // a SOF is pixel (0, 0), whose only nonzero term is x^0 y^0 = 1
-                if (t_clr[k]) begin
-                    m00 <= {{(MW00 - 1){1'b0}}, t_part};
-                    m10 <= 0; m20 <= 0; m30 <= 0;
-                    m01 <= 0; m11 <= 0; m21 <= 0;
-                    m02 <= 0; m12 <= 0;
-                    m03 <= 0;
-                end else if (t_hit[k]) begin
-                    m00 <= m00 + 1'b1;
-                    m10 <= m10 + {{(MW10 - XW){1'b0}}, t_x};
-                    m20 <= m20 + {{(MW20 - 2 * XW){1'b0}}, t_x2};
-                    m30 <= m30 + {{(MW30 - 3 * XW){1'b0}}, t_x3};
-                    m01 <= m01 + {{(MW01 - YW){1'b0}}, t_y};
-                    m11 <= m11 + {{(MW11 - XW - YW){1'b0}}, t_xy};
-                    m21 <= m21 + {{(MW21 - 2 * XW - YW){1'b0}}, t_x2y};
-                    m02 <= m02 + {{(MW02 - 2 * YW){1'b0}}, t_y2};
-                    m12 <= m12 + {{(MW12 - XW - 2 * YW){1'b0}}, t_xy2};
-                    m03 <= m03 + {{(MW03 - 3 * YW){1'b0}}, t_y3};
-                end
-            end
-
-            // Rows arrive in order: ymin is the first part pixel's row, ymax the last one's.
-            reg          any;
-            reg [XW-1:0] xmin, xmax;
-            reg [YW-1:0] ymin, ymax;
-            wire         first = ~any | t_clr[k];
-            always @(posedge clk) begin
-                if (t_hit[k]) begin
-                    any <= 1'b1;
-                    if (first || t_x < xmin) xmin <= t_x;
-                    if (first || t_x > xmax) xmax <= t_x;
-                    if (first) ymin <= t_y;
-                    ymax <= t_y;
-                end else if (t_clr[k]) begin
-                    any <= 1'b0;
-                end
-            end
+            reg            any;
+            reg [XW-1:0]   xmin, xmax;
+            reg [YW-1:0]   ymin, ymax;
+            always @(posedge clk)
+                if (upd[k])
+                    {m00, m10, m20, m30, m01, m11, m21, m02, m12, m03, any, xmin, xmax, ymin, ymax} <=
+                        {a00, a10, a20, a30, a01, a11, a21, a02, a12, a03, a_any, a_xmin, a_xmax, a_ymin, a_ymax};
         end
     endgenerate
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // 16x16 unsigned multiply with registered inputs and a registered product: p = a * b two cycles later.
 // With LIRS_ECP5 defined it is one ECP5 MULT18X18D using its own input and output registers (Yosys maps

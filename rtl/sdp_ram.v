@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // Simple dual-port RAM: one write port, one read port with two registers (address, then data), so read
 // data follows its address by two cycles. The data register is the block RAM's own output register:

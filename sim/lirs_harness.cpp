@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Verilator harness of lirs_core: replays a golden-vector case (reference/lirs/fixed/vectors.py) at one
 // beat per clock, writes the registers over AXI4-Lite at their beat positions, and prints every record.
 //
@@ -214,12 +215,20 @@ int main(int argc, char** argv) {
     closes.reset();
     std::vector<uint64_t> close_cycles;
     auto t0 = std::chrono::steady_clock::now();
+    // the post-frame stage finishes every closed frame; it is done when STATUS shows it idle twice
+    auto drain = [&bench]() {
+        for (int idle = 0; idle < 2;) {
+            for (int k = 0; k < 64; ++k) bench.step(nullptr, nullptr);
+            idle = (bench.read(LIRS_REG_STATUS) & 2) ? 0 : idle + 1;
+        }
+    };
     size_t ev = 0;
     const uint64_t n = c.beats.size() / 2;
     for (uint64_t i = 0; i < n;) {
         while (ev < c.events.size() && c.events[ev].beat == i) {
             const Event& e = c.events[ev++];
-            if (e.reg.empty()) {
+            if (e.reg.empty()) {  // a reset abandons records in flight (SPEC 3.1.1): reset once they are out
+                drain();
                 bench.reset();
                 closes.reset();
             } else {
@@ -235,11 +244,7 @@ int main(int argc, char** argv) {
     }
     uint64_t beats_done = bench.cycle();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    // drain: the post-frame stage finishes every closed frame; it is done when STATUS shows it idle twice
-    for (int idle = 0; idle < 2;) {
-        for (int k = 0; k < 64; ++k) bench.step(nullptr, nullptr);
-        idle = (bench.read(LIRS_REG_STATUS) & 2) ? 0 : idle + 1;
-    }
+    drain();
     for (size_t k = 0; k < bench.records.size(); ++k) {
         lirs_vec::print_record(k, bench.records[k]);
         if (k < close_cycles.size())

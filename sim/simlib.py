@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Build and run one cocotb testbench under Verilator from pytest (cocotb 2.x Python runner).
 
 Each sim/test_<module>.py holds the cocotb tests of one RTL module and a pytest function that calls

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Testbench parts shared by the streaming-stage tests (frame_ctrl, moment_acc, line_table, lirs_stream).
 
 Everything expected comes from the golden model (lirs.fixed.stream.FrameCtrl / FrameData); this module
@@ -203,8 +204,7 @@ def expect(fd, p):
     box = (int(a.min()), int(b.max()), int(y.min()), int(y.max())) if len(y) else (0, 0, 0, 0)
     e.update(zip(("xmin", "xmax", "ymin", "ymax"), box))
     e.update({name.lower(): fd.regs[name] for name in POST_REGS})
-    e["rowend"] = np.searchsorted(ty, np.arange(fd.height), side="right").tolist()
-    e["runs"] = list(zip(ta.tolist(), tb.tolist()))
+    e["runs"] = list(zip(ty.tolist(), ta.tolist(), tb.tolist()))
     e["all_runs"] = list(zip(y.tolist(), a.tolist(), b.tolist()))
     return e
 
@@ -303,18 +303,17 @@ class Video:
 
 class PostSide:
     """The post-frame stage's side of the descriptor and line-table ports: accepts descriptors under
-    random backpressure, checks they hold still while waiting, reads the whole bank through both read
-    ports (A forwards, B backwards), holds the bank a random time, then pulses rd_release. While it
-    offers desc_ready all read addresses are 0: what they return after an accept must already be the
-    new bank's entry 0. `rows(i, desc)` gives the number of rowend entries of the i-th descriptor."""
+    random backpressure, checks they hold still while waiting, reads the whole bank (in a random
+    order), holds the bank a random time, then pulses rd_release. While it offers desc_ready the read
+    address is 0: what it returns after an accept must already be the new bank's run 0."""
 
-    def __init__(self, dut, rng, fields, rows, ready=0.5, hold=8):
-        self.dut, self.rng, self.ready, self.hold, self.rows = dut, rng, ready, hold, rows
+    def __init__(self, dut, rng, fields, ready=0.5, hold=8):
+        self.dut, self.rng, self.ready, self.hold = dut, rng, ready, hold
         self.fields = {name: getattr(dut, "desc_" + name) for name in fields}
-        self.got = []                # (descriptor fields, rowend list, runs list)
+        self.got = []                # (descriptor fields, runs list)
         dut.desc_ready.value = 0
         dut.rd_release.value = 0
-        self.address(0)
+        dut.rd_addr.value = 0
 
     async def run(self):
         dut, clk = self.dut, self.dut.clk
@@ -322,7 +321,7 @@ class PostSide:
         while True:
             take = self.rng.random() < self.ready
             dut.desc_ready.value = take
-            self.address(0)
+            dut.rd_addr.value = 0
             await RisingEdge(clk)
             if not dut.desc_valid.value:
                 assert waiting is None, "desc_valid dropped before the descriptor was accepted"
@@ -335,67 +334,45 @@ class PostSide:
                 continue
             waiting = None
             dut.desc_ready.value = 0
-            n_rows = self.rows(len(self.got), desc)
             await cycles(dut, 2)
             first = self.sample()
-            rowend, runs = await self.read_bank(n_rows, desc["n_runs"])
-            for port, (row, run) in first.items():
-                assert not n_rows or row == rowend[0], f"port {port}: rowend[0] read in the accept cycle"
-                assert not desc["n_runs"] or run == runs[0], f"port {port}: run 0 read in the accept cycle"
+            runs = await self.read_bank(desc["n_runs"])
+            assert not desc["n_runs"] or first == runs[0], "run 0 read in the accept cycle"
             await cycles(dut, int(self.rng.integers(0, self.hold + 1)))
             dut.rd_release.value = 1
             await RisingEdge(clk)
             dut.rd_release.value = 0
-            self.got.append((desc, rowend, runs))
-
-    def address(self, i):
-        """Row and run address i on both ports."""
-        for port in "ab":
-            getattr(self.dut, "rd_row_" + port).value = i
-            getattr(self.dut, "rd_run_" + port).value = i
+            self.got.append((desc, runs))
 
     def sample(self):
-        """(rowend, (xa, xb)) on each port."""
-        xw = params().XW
-        out = {}
-        for port in "ab":
-            v = int(getattr(self.dut, "run_" + port).value)
-            out[port] = (int(getattr(self.dut, "rowend_" + port).value), (v & ((1 << xw) - 1), v >> xw))
-        return out
+        """(y, xa, xb) on the read port."""
+        p = params()
+        v = int(self.dut.rd_data.value)
+        mask = (1 << p.XW) - 1
+        return (v >> (2 * p.XW), v & mask, (v >> p.XW) & mask)
 
-    async def read_bank(self, n_rows, n_runs):
+    async def read_bank(self, n_runs):
         """Read data follows its address by two cycles."""
-        n = max(n_rows, n_runs)
-        rowend = {"a": [None] * n_rows, "b": [None] * n_rows}
-        runs = {"a": [None] * n_runs, "b": [None] * n_runs}
+        order = self.rng.permutation(n_runs).tolist()
+        runs = [None] * n_runs
         pending = [None, None]       # addresses of the last two cycles, oldest first
-        for s in range(n + 2):
-            addr = None
-            if s < n:
-                addr = {"a": s, "b": n - 1 - s}
-                for port, i in addr.items():
-                    getattr(self.dut, "rd_row_" + port).value = i if i < n_rows else 0
-                    getattr(self.dut, "rd_run_" + port).value = i if i < n_runs else 0
+        for s in range(n_runs + 2):
+            addr = order[s] if s < n_runs else None
+            if addr is not None:
+                self.dut.rd_addr.value = addr
             await RisingEdge(self.dut.clk)
             pending.append(addr)
             prev = pending.pop(0)
             if prev is not None:
-                got = self.sample()
-                for port, i in prev.items():
-                    if i < n_rows:
-                        rowend[port][i] = got[port][0]
-                    if i < n_runs:
-                        runs[port][i] = got[port][1]
-        assert rowend["a"] == rowend["b"] and runs["a"] == runs["b"], "read ports A and B disagree"
-        return rowend["a"], runs["a"]
+                runs[prev] = self.sample()
+        return runs
 
 
 def check_post(got, want, names):
     """Compare what PostSide received with the model's frames, in order."""
     assert len(got) == len(want), f"{len(got)} descriptors, model closed {len(want)} frames"
-    for i, ((desc, rowend, runs), e) in enumerate(zip(got, want)):
+    for i, ((desc, runs), e) in enumerate(zip(got, want)):
         compare({k: desc[k] for k in names}, e, f"frame {i} descriptor")
-        assert rowend == e["rowend"], f"frame {i} rowend: got {rowend} want {e['rowend']}"
         assert runs == e["runs"], f"frame {i} runs: got {runs} want {e['runs']}"
 
 

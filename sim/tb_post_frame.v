@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // post_frame on a line table the test fills through a write port (the streaming stage's bank, without
 // the streaming stage); the descriptor and the record stream are post_frame's own ports.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // Simulation stand-in for rtl/boards/ulx3s/ulx3s_pll.v (the EHXPLLL primitive has no model): the
 // oscillator clock passes through and the lock comes after 16 clocks.

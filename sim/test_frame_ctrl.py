@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """frame_ctrl (with binarize) against the golden model.
 
 The testbench drives the video port (random idle cycles) and the register inputs, plays line_table's

@@ -1,5 +1,6 @@
-"""line_table against the golden model: runs, rowend, n_runs and table_full of every frame, read back
-through both read ports, with the bank allocator and the descriptor handshake in the loop.
+# SPDX-License-Identifier: Apache-2.0
+"""line_table against the golden model: runs ({y, xa, xb}), n_runs and table_full of every frame, read
+back through the read port, with the bank allocator and the descriptor handshake in the loop.
 
 frame_ctrl's events drive the module directly (one per cycle or with gaps; SOFs allocate a bank the
 cycle before, as frame_ctrl does, and wait while no bank is free); a model of the post-frame stage
@@ -32,17 +33,15 @@ async def check_frames(dut, rng, frames, idle=0.0, ready=0.5, hold=8):
         assert int(dut.next_bank.value) == bank, "banks must alternate"
         return bool(dut.next_free.value)
 
-    post = tb.PostSide(dut, rng, ("n_runs", "full"), rows=lambda i, desc: want[i]["height"],
-                       ready=ready, hold=hold)
+    post = tb.PostSide(dut, rng, ("n_runs", "full"), ready=ready, hold=hold)
     task = cocotb.start_soon(post.run())
     driver = tb.Events(dut, rng, idle, can_open=can_open, alloc=True)
     await driver.run(evs, until=lambda: len(post.got) == len(want))
     task.cancel()
     dut.desc_ready.value = 0
-    for i, ((desc, rowend, runs), w) in enumerate(zip(post.got, want)):
+    for i, ((desc, runs), w) in enumerate(zip(post.got, want)):
         tb.compare({"n_runs": desc["n_runs"], "full": desc["full"]},
                    {"n_runs": w["n_runs"], "full": int(bool(w["flags"] & FULL))}, f"frame {i}")
-        assert rowend == w["rowend"], f"frame {i} rowend: got {rowend} want {w['rowend']}"
         assert runs == w["runs"], f"frame {i} runs: got {runs} want {w['runs']}"
         assert desc["bank"] == i % 2
 
@@ -103,5 +102,5 @@ if simlib.level() == "full":
 
 @pytest.mark.parametrize("max_w,max_h,max_runs", PARAMS)
 def test_line_table(max_w, max_h, max_runs):
-    simlib.run("line_table", ["line_table.v", "sdp_ram.v"],
+    simlib.run("line_table", ["line_table.v", "sdp_ram.v", "lirs_check_params.v"],
                {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs}, test_module="test_line_table")

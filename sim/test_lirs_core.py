@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The whole core, lirs_core, against the golden model: every word of every record.
 
 The video stream pauses at random, the record sink applies random backpressure, registers go over
@@ -18,6 +19,7 @@ from lirs.fixed.cases import fault_cases, random_frames, scene_frames
 from lirs.fixed.core import Core
 from lirs.fixed.layout import REGS, RECORD_WORDS
 from lirs.fixed.params import Params
+from lirs import synth
 from stream_tb import Video, make_rng, params, reset, start_clock
 
 PARAMS = ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")
@@ -70,22 +72,28 @@ async def records_equal_the_model(dut):
     records = []
     cocotb.start_soon(receive(sink, records))
     events, expected, counts, model = stimulus(rng, p)
+    # no record waits longer than a pass over the table per beat sent, with margin: a hang fails
+    bound = 20000 + 200 * sum(len(ev[1]) for ev in events if ev[0] not in ("write", "reset"))
+
+    async def wait_records(n):
+        for _ in range(bound):
+            if len(records) >= n:
+                return
+            await RisingEdge(dut.clk)
+        assert False, f"{len(records)} records after {bound} cycles, want {n}"
+
     since_reset = 0                   # records before the last reset (FRAMES counts from the reset)
     for i, ev in enumerate(events):
         if ev[0] == "write":
             await axil.write_dword(REGS[ev[1]][0], ev[2])
         elif ev[0] == "reset":
             # a reset abandons records in flight (SPEC 3.1.1): reset once they are all out
-            while len(records) < counts[i]:
-                await RisingEdge(dut.clk)
+            await wait_records(counts[i])
             await reset(dut)
             since_reset = counts[i]
         else:
             await video.send(*ev[1:])
-    for _ in range(20000):
-        if len(records) >= len(expected):
-            break
-        await RisingEdge(dut.clk)
+    await wait_records(len(expected))
     assert len(records) == len(expected)
     for i, (got, want) in enumerate(zip(records, expected)):
         assert len(got) == RECORD_WORDS and got == want, f"record {i}"
@@ -97,5 +105,5 @@ async def records_equal_the_model(dut):
 
 @pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES", [(2048, 2048, 4096, 2), (64, 48, 40, 3)])
 def test_lirs_core(MAX_W, MAX_H, MAX_RUNS, N_LINES):
-    sources = [f.name for f in sorted(simlib.RTL.glob("*.v"))]
+    sources = [str(simlib.REPO / s) for s in synth.CORE_SOURCES]
     simlib.run("lirs_core", sources, dict(MAX_W=MAX_W, MAX_H=MAX_H, MAX_RUNS=MAX_RUNS, N_LINES=N_LINES))

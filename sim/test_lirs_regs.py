@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs_regs (AXI4-Lite register file, SPEC 6.1) against the golden model's register map.
 
 cocotbext-axi's AxiLiteMaster drives the bus with random pauses on all five channels (so write address

@@ -1,10 +1,11 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs_stream (frame_ctrl + moment_acc + line_table) against the golden model.
 
 The testbench drives the video port (random idle cycles) and the register inputs, and plays the
 post-frame stage: it accepts descriptors under random backpressure, checks that a waiting descriptor
-holds still, reads the bank through both read ports and releases it after a random time. Every
+holds still, reads the bank through its read port and releases it after a random time. Every
 descriptor field (frame id, flags, W_f, H_f, n_runs, the ten moments, bounding box, latched
-registers), every rowend entry and every stored run must equal the model's; DROPPED and in_frame are
+registers) and every stored run {y, xb, xa} must equal the model's; DROPPED and in_frame are
 checked after every beat segment; no beat but a SOF may ever wait.
 """
 
@@ -26,7 +27,7 @@ STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "table_full")
 async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 24)):
     p = tb.params()
     model = tb.Model(p)
-    post = tb.PostSide(dut, rng, FIELDS, rows=lambda i, desc: desc["height"], ready=ready, hold=hold)
+    post = tb.PostSide(dut, rng, FIELDS, ready=ready, hold=hold)
     task = cocotb.start_soon(post.run())
     video = tb.Video(dut, rng, idle)
 
@@ -113,5 +114,6 @@ if simlib.level() == "full":
 
 @pytest.mark.parametrize("max_w,max_h,max_runs", PARAMS)
 def test_lirs_stream(max_w, max_h, max_runs):
-    simlib.run("lirs_stream", ["lirs_stream.v", "frame_ctrl.v", "moment_acc.v", "line_table.v", "sdp_ram.v"],
+    simlib.run("lirs_stream", ["lirs_stream.v", "frame_ctrl.v", "moment_acc.v", "line_table.v", "sdp_ram.v",
+                              "lirs_check_params.v"],
                {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs}, test_module="test_lirs_stream")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """moment_acc against the golden model: the ten raw moments and the bounding box of every frame.
 
 frame_ctrl's events drive the module directly, up to one per cycle: frames of random size (1x1, 1xN,
@@ -15,7 +16,7 @@ FIELDS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
           "xmin", "xmax", "ymin", "ymax")
 
 
-LATENCY = 2                          # a frame's results are final two cycles after its close event
+LATENCY = 3                          # a frame's results are final three cycles after its close event
 
 
 async def check_frames(dut, rng, frames, idle):

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """post_frame, the post-frame stage: every word of each record against lirs.fixed.post.post_frame.
 
 The frames are FrameData of lirs.fixed.stream.FrameCtrl for drawn parts of every outcome (plates, blobs,
@@ -102,16 +103,20 @@ def make_frame(rng, fc, p, kind, size):
     return fd
 
 
+def pass_bound(y):
+    """Cycles of one pass over the runs of rows y: per A run its read, split and six sums, per B run its
+    read and a sum, per row the DDA's three operations, each at most its limbs and the pipeline's depth."""
+    return 80 * len(y) + 30 * (int(y.max() - y.min()) + 1 if len(y) else 0) + 200
+
+
 def cycle_bound(fd, p, machine):
     """Descriptor to last record word, a bound from the frame: the instructions the program executes
-    (each at most 12 cycles of overhead and 72 slots), a table pass per line at most 9 cycles per run
-    and 2 per row, the record's words with the sink's pauses."""
+    (each at most 12 cycles of overhead and 72 slots), the table passes, the record's words with the
+    sink's pauses."""
     machine.run_frame(fd, p)
     steps, machine.steps = machine.steps, 0
     passes = sum(e.startswith("walk") for e in machine.events)
-    y = fd.table(p.MAX_RUNS)[0]
-    rows = int(y.max() - y.min() + 1) if len(y) else 0
-    return 84 * steps + passes * (9 * len(y) + 2 * rows + 16) + 34 * 8 + 100
+    return 84 * steps + passes * pass_bound(fd.table(p.MAX_RUNS)[0]) + 34 * 8 + 100
 
 
 class RecordSink:
@@ -200,6 +205,10 @@ class Bench:
         await with_timeout(RisingEdge(dut.desc_ready), self.bound * CLOCK_NS, "ns")
         await FallingEdge(dut.clk)
         dut.desc_valid.value = 0
+        for name in descriptor_fields(fd, p):      # once taken, the stream shows the next bank's descriptor
+            if name != "n_lines":
+                sig = getattr(dut, f"desc_{name}")
+                sig.value = self.rng.getrandbits(len(sig))
 
     async def check(self, fd):
         expect = post_frame(fd, self.p)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """post_seq, the post-frame engine, on random programs: after each program the whole register file equals
 the Python machine's (lirs.program.machine), which equals Python's integers (tests/test_program.py).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Camera model of the work plane (lirs.camera) against OpenCV and first principles."""
 
 import math

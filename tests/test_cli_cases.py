@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Every command as a user meets it, one table of cases: clean refusals (one line on stderr, exit 2, the
 limit named), batches that go on past a bad image, image formats, the trust rule in the output, JSON that
 is always JSON."""

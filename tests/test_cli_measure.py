@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The measure, sweep, sort and bench commands as a user runs them: output, files, exit codes, bad input."""
 
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The C++ engines against the golden model, record word for record word: the HLS core (hls/) in C
 simulation and the RTL core (rtl/) verilated with sim/lirs_harness.cpp. Both read the same vector files
 through hls/lirs_vectors.h. LIRS_SIM_LEVEL=full replays the full vector suite."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The integer CORDIC against math.atan2 / cos / sin over its whole input range (SPEC section 5)."""
 
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The bit-exact fixed model against independent per-pixel evaluations (SPEC sections 3-4)."""
 
 import ast

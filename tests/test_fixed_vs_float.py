@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The fixed model against the float reference on every library workpiece (SPEC section 8)."""
 
 import numpy as np

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Float LIRS against rendered ground truth: segmentation, sweeps, the shape library, several parts, REMC."""
 
 import math

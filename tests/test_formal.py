@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """SymbiYosys checks of rtl/formal/ (see rtl/formal/README.md).
 
 The quick checks run by default; the long ones only with LIRS_FORMAL=full. Each check runs in
@@ -20,14 +21,14 @@ FULL = os.environ.get("LIRS_FORMAL") == "full"
 CHECKS = [
     ("lirs_regs", "prf", False),
     ("lirs_regs", "cvr", False),
-    ("result_pack", "prf", False),
-    ("result_pack", "cvr", True),
     ("lirs_stream", "bmc", False),
     ("lirs_stream", "mom", False),
     ("lirs_stream", "cvr", False),
     ("lirs_stream", "bmc20", True),
-    ("post_engine", "bmc", False),
-    ("post_engine", "bmc40", True),
+    ("post_frame", "bmc_s", False),
+    ("post_frame", "bmc_m", False),
+    ("post_frame", "rec_s", True),
+    ("post_frame", "cvr", True),
 ]
 
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Moments against OpenCV as a peer, and the orientation quantities against exact geometry."""
 
 import math

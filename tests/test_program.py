@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The post-frame program (rtl/post/post_frame.lst) run by the Python machine of the engine, without RTL:
 its records equal lirs.fixed's on every frame, and the compiler and machine agree with Python's integers
 on random listings."""
@@ -50,7 +51,12 @@ def test_records_equal_the_model(p):
         want = post_frame(fd, p)
         got = m.run_frame(fd, p)
         assert got == want.words, {k: (v, want.fields[k]) for k, v in unpack(got).items() if v != want.fields[k]}
+        assert EVENT_ORDER.fullmatch(" ".join(m.events)), m.events
     assert len(fds) > 60
+
+
+# the order rtl/formal/f_post_seq_free.v assumes: one descriptor, one bank and one record per frame
+EVENT_ORDER = re.compile(r"take_frame free_descriptor( walk_overlap| walk_split)* release_table send_record")
 
 
 def compile_text(src):

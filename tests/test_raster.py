@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Exact area coverage (lirs.raster) against independent references."""
 
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """REMC correction matrix (lirs.remc), its calibration, and the camera-pose error model (lirs.pose_error)."""
 
 import argparse

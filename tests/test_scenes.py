@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Workpiece library, scene rendering and ground truth (lirs.shapes, lirs.scene, `lirs render`)."""
 
 import argparse

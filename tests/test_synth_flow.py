@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The synthesis flow without running it: the FuseSoC file lists, the nextpnr log parser on recorded logs,
 the report, and the place-and-route wrapper wiring every lirs_core port (Verilator lint)."""
 
@@ -83,9 +84,9 @@ def core_file_sets():
 
 def test_fusesoc_core_lists_every_source():
     sets = core_file_sets()
-    rtl = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "rtl").glob("*.v*"))
+    rtl = sorted(p.relative_to(ROOT).as_posix() for d in synth.CORE_DIRS for p in (ROOT / d).glob("*.v*"))
     assert sorted(sets["rtl"]) == rtl
-    assert sorted(sets["rtl"]) == sorted(synth.CORE_SOURCES + ["rtl/lirs_layout.vh"])
+    assert sorted(p for p in sets["rtl"] if p.endswith(".v")) == synth.CORE_SOURCES
     board = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / synth.BOARD).iterdir())
     assert sorted(sets["ulx3s"]) == board
     assert all((ROOT / f).exists() for f in sets["harness"])
@@ -142,7 +143,7 @@ def test_markdown_row():
                                                       "sim/tb_ulx3s_pll.v"])])
 def test_tops_lint_clean(top, extra):
     """Every lirs_core port is wired with its width (Verilator -Wall: no PINMISSING, WIDTH, UNUSED)."""
-    cmd = ["verilator", "--lint-only", "-Wall", "-Wno-DECLFILENAME", "-Irtl", "--top-module", top,
+    cmd = ["verilator", "--lint-only", "-Wall", "-Wno-DECLFILENAME", *synth.CORE_INCLUDES, "--top-module", top,
            *synth.CORE_SOURCES, *extra]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=engine_rtl.verilator_env())
     assert done.returncode == 0, done.stderr

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Trustworthy answers: the reference-shape check, engines that agree or refuse, the core's ROI limit, the
 all-part frame, the annotated overlay and the checks of every setting."""
 

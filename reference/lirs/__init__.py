@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """LIRS: rotation-angle measurement of flat workpieces (Cao & Ouyang, Sensors 2019).
 
 Float reference (the accuracy yardstick), bit-exact fixed-point model of the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Angle convention shared by every engine.
 
 Pixel (x, y) = (column, row) at pixel centres, y pointing down the screen.

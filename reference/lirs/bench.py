@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Time per frame of the measurement engines on one rendered 1628x1236 frame with a single part.
 
 A row is (name, callable(gray) -> anything); the median over repeats is reported. The OpenCV-only

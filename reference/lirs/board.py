@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Host side of the ULX3S board link (rtl/boards/ulx3s/uart_link.v): the byte protocol, the schedule that
 keeps the board from stalling, and a serial port opened with the standard library (no pyserial).
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """One build at a time per folder: test workers and parallel commands may ask for the same runner."""
 
 import contextlib

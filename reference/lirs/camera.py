@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Pinhole camera over the work plane (paper eq. 13-17, with proper rotation matrices).
 
 World frame: the work plane is Z_w = 0, with X_w to the right and Y_w down as the ideal (perpendicular) camera

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The `lirs` command line: one subcommand per module in lirs.commands."""
 
 import argparse

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Measurement settings shared by every engine, and the one place where settings are checked.
 
 Every engine accepts the same settings in the same ranges: the ranges the core's registers impose

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The HLS core in C simulation (hls/: g++ against the Xilinx ap_types headers) as an engine.
 
 `run_events(events, params)` writes the events as a golden-vector case without expected records

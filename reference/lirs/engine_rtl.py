@@ -1,6 +1,7 @@
+# SPDX-License-Identifier: Apache-2.0
 """The RTL core under Verilator as an engine: sim/lirs_harness.cpp replays cases at one beat per clock.
 
-`runner(params)` verilates rtl/*.v with the harness into build/rtl/<params>/ (again only when a source
+`runner(params)` verilates the core (rtl/*.v, rtl/post/*.v) with the harness into build/rtl/<params>/ (again only when a source
 is newer than the binary); `run_events(events, params)` returns the record words of every frame and,
 per record, the post-frame latency in clock cycles.
 
@@ -16,6 +17,7 @@ from .buildlock import build_lock
 from .errors import LirsError
 from .fixed.params import Params
 from .fixed.vectors import replay
+from .synth import CORE_DIRS, CORE_SOURCES
 
 ROOT = Path(__file__).resolve().parents[2]
 RTL = ROOT / "rtl"
@@ -49,15 +51,16 @@ def runner(params=None):
 def build(params):
     out = build_dir(params)
     exe = out / "lirs_rtl"
-    sources = sorted(RTL.glob("*.v")) + sorted(RTL.glob("*.vh")) + [HARNESS, ROOT / "hls" / "lirs_vectors.h"]
+    rtl = [ROOT / s for s in CORE_SOURCES]
+    sources = rtl + sorted(RTL.glob("**/*.vh")) + [HARNESS, ROOT / "hls" / "lirs_vectors.h"]
     if exe.exists() and exe.stat().st_mtime > max(s.stat().st_mtime for s in sources):
         return exe
     defines = " ".join(f"-DLIRS_{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES"))
     cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O3", "--x-assign", "fast", "--x-initial", "fast",
-           "-Wno-fatal", "--top-module", "lirs_core", f"-I{RTL}", "--Mdir", str(out), "-o", "lirs_rtl",
+           "-Wno-fatal", "--top-module", "lirs_core", *(f"-I{ROOT / d}" for d in CORE_DIRS), "--Mdir", str(out), "-o", "lirs_rtl",
            "-CFLAGS", f"-O3 -march=native -I{ROOT / 'hls'} {defines}"]
     cmd += [f"-G{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")]
-    cmd += [str(s) for s in sorted(RTL.glob("*.v"))] + [str(HARNESS)]
+    cmd += [str(s) for s in rtl] + [str(HARNESS)]
     try:
         done = subprocess.run(cmd, capture_output=True, text=True, env=verilator_env())
     except OSError as exc:

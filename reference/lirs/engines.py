@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The core engines behind `--engine fixed|rtl|hls`: the same frames, the same records.
 
 Software finds the parts (lirs.preprocess) and sends each part's region of interest to the core as one

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Hardware rows of the measured tables: clock cycles of the RTL core from the Verilator harness
 (sim/lirs_harness.cpp through lirs.engine_rtl), frame rates from the Fmax in build/synth/summary.json.
 
@@ -13,6 +14,8 @@ import re
 import subprocess
 import sys
 from pathlib import Path
+
+import numpy as np
 
 from . import board, engine_rtl
 from .bench import PAPER_MS, bench_frame
@@ -77,6 +80,17 @@ def rows(summary_path=SUMMARY):
     row(f"{BACK_TO_BACK} back-to-back frames: input cycles per frame", int(per_frame) if per_frame.is_integer()
         else round(per_frame, 1), "cycles", cmd)
 
+    # the throughput's worst case at the smallest frame the goal names: a full table of runs, and a part
+    # that every candidate line cuts into equal halves, so that both table passes run
+    img = worst_case_frame(Params())
+    beats = frame_events(img, regs)
+    cmd, s, recs = harness("worst_case", beats + [beats[-1]] * (BACK_TO_BACK - 1))
+    f, lat = recs[0]
+    wh = f"{img.shape[1]}x{img.shape[0]}"
+    row(f"{BACK_TO_BACK} back-to-back {wh} frames, {f['n_runs']} runs each (a full table), every candidate line "
+        "walked: input stalls", s["stalls"], "cycles", cmd)
+    row(f"the same: post-frame latency (the frame time is {img.size} cycles)", lat, "cycles", cmd)
+
     events = []
     for size in PART_SIZES:
         events += frame_events(frame(size), regs)
@@ -98,6 +112,19 @@ def rows(summary_path=SUMMARY):
     row(f"ULX3S link limit: {link} bytes per {W}x{H} frame at {board.BAUD / 1e6:g} Mbaud, 10 bits per byte "
         "(computed)", round(board.BAUD / 10 / link, 3), "frames/s", "lirs board send IMAGE --port /dev/ttyUSB0")
     return out
+
+
+def worst_case_frame(params, w=640, h=480, dash=25, gap=15):
+    """A w x h frame whose part is MAX_RUNS dashes, the same count per row, placed symmetrically about the
+    frame centre (centrosymmetric: every line through the centroid halves it)."""
+    per_row = w // (dash + gap)
+    rows = params.MAX_RUNS // per_row
+    img = np.zeros((h, w), np.uint8)
+    x0 = (w - per_row * (dash + gap) + gap) // 2
+    y0 = (h - rows) // 2
+    for k in range(per_row):
+        img[y0:y0 + rows, x0 + k * (dash + gap):x0 + k * (dash + gap) + dash] = 255
+    return img
 
 
 def synth_fmax(path):

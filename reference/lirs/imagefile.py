@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Image files in and out: every file becomes an 8-bit gray frame or a one-line LirsError.
 
 Reading: colour is converted to gray. A 16-bit image is scaled to 8 bits by the bit depth of its data:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """JSON files and documents of the command line: one-line errors, and never NaN or Infinity (not JSON)."""
 
 import json

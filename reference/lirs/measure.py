@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Float (double precision) LIRS measurement: the accuracy yardstick for the fixed-point core.
 
 Per part (paper section 3.2): moments -> axis theta (eq. 5) -> centrosymmetry judgment by 180-degree

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Geometric moments up to third order and the orientation quantities derived from them.
 
 Pixel (x, y) = (column, row) at integer pixel centres, full-image coordinates. Binary masks give exact

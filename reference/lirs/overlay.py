@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The measured image with every part annotated, like the paper's Fig. 15 (`lirs measure --overlay`).
 
 Per part: the bounding box (blue), the centroid (yellow), the separation line used (green), the direction

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Figures of a sweep: error per angle (paper Fig. 7), time per angle (Fig. 8), LIRS overlay (Fig. 4)."""
 
 import math

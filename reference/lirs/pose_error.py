@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Rotation-angle error caused by a non-ideal camera pose (paper section 4), simulated with lirs.camera.
 
 Fig. 12 / Fig. 13: a workpiece abstracted as a vector PQ on the work plane; its measured direction is the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Image preprocessing (paper section 3.1): denoise, binarise, clean up and split the frame into parts."""
 
 from dataclasses import dataclass

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Exact area coverage of polygons on the pixel grid.
 
 Pixel (i, j) is the unit square [i - 0.5, i + 0.5] x [j - 0.5, j + 0.5] (x right, y down). The coverage of a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Rotation-angle error measurement correction (REMC, paper eq. 26-27).
 
 The correction matrix A maps a pixel (u, v) to (u', v') = (a11 u + a12 v + a13, a21 u + a22 v + a23) / w with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Synthetic scenes with exact ground truth: flat parts rendered by exact area coverage.
 
 Without a camera, placements are in pixels. With a camera (lirs.camera.CameraPose), placements lie on the work

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """A library of flat workpieces as exact polygons.
 
 Local coordinates have x to the right and y up (so angles are counterclockwise as on the screen) and the origin

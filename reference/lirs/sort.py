@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The sorting cell of the paper's section 5 in simulation.
 
 Every part of a scene is picked at its centroid and turned about it by the rotation that brings it to the

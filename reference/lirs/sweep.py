@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The paper's rotary-stage experiment (section 3.3) in simulation: one part turned step by step.
 
 The first frame is the reference; every frame's measured rotation (its direction minus the reference's)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Synthesis and place-and-route of the RTL core with the pinned yowasp tools, and their report.
 
     python -m lirs.synth [--target NAME ...] [--seeds 1,2,3]     utilisation and Fmax of the core
@@ -37,7 +38,9 @@ from .fixed.params import Params
 ROOT = Path(__file__).resolve().parents[2]
 OUT = Path("build") / "synth"                      # relative: the yowasp tools write only under ROOT
 BIN = Path(sys.executable).parent
-CORE_SOURCES = sorted(p.relative_to(ROOT).as_posix() for p in (ROOT / "rtl").glob("*.v"))
+CORE_DIRS = ("rtl", "rtl/post")                    # shared blocks and the streaming stage; the post-frame stage
+CORE_SOURCES = sorted(p.relative_to(ROOT).as_posix() for d in CORE_DIRS for p in (ROOT / d).glob("*.v"))
+CORE_INCLUDES = [f"-I{d}" for d in CORE_DIRS]
 THIN_TOP = "rtl/synth/lirs_synth_top.v"
 BOARD = "rtl/boards/ulx3s"
 ECP5_25K = ["--25k", "--package", "CABGA381", "--speed", "6"]     # LFE5U-25F-6 (ULX3S)
@@ -63,7 +66,7 @@ TARGETS = {
                          synth_opts=" -dsp"),
     # the two stages alone (ports out of context): their own paths, without the line-table read between them
     "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150),
-    "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_engine", 150),
+    "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_frame", 150),
 }
 DEFAULT_TARGETS = ["ecp5-25k", "ecp5-25k-8", "ice40-hx8k", "ice40-up5k"]
 
@@ -188,7 +191,7 @@ def yosys(family, top, sources, params, folder, opts="", tag=""):
     """Synthesise; returns (netlist path, `stat -json` of the result) or raises with Yosys' first error."""
     chparams = "".join(f"chparam -set {k} {v} {top}; " for k, v in params.items())
     netlist, stat, log = folder / f"netlist{tag}.json", folder / f"stat{tag}.json", folder / f"yosys{tag}.log"
-    script = (f"read_verilog -DLIRS_{family.upper()} -Irtl {' '.join(sources)}; {chparams}"
+    script = (f"read_verilog -DLIRS_{family.upper()} {' '.join(CORE_INCLUDES)} {' '.join(sources)}; {chparams}"
               f"synth_{family} -top {top}{opts} -json {netlist}; tee -q -o {stat} stat -json")
     if run([tool("yosys"), "-q", "-l", str(log), "-p", script], log.with_suffix(".out")):
         text = (ROOT / log).read_text(errors="replace")

@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
 // Port properties of lirs_stream (rtl/formal/lirs_stream.sby) at small parameters.
 //
 // Environment: the video master keeps a beat stable until it is taken; the post-frame side accepts a
 // descriptor only when it holds no bank and pulses rd_release only while it holds one (the guarantees
-// of post_engine, checked in f_post_engine.v). Everything else (configuration, read addresses, reset
+// of post_frame). Everything else (configuration, read addresses, reset
 // at any time after the first cycle) is free.
 //
 // Checked: tready is low only during reset and for a SOF beat while both banks are taken; descriptor
@@ -36,10 +37,7 @@ module f_lirs_stream #(
     input wire [31:0]                   cfg_min_area,
     input wire [23:0]                   cfg_ref_angle,
     input wire                          desc_ready,
-    input wire [$clog2(MAX_H)-1:0]      rd_row_a,
-    input wire [$clog2(MAX_RUNS+1)-1:0] rd_run_a,
-    input wire [$clog2(MAX_H)-1:0]      rd_row_b,
-    input wire [$clog2(MAX_RUNS+1)-1:0] rd_run_b,
+    input wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
     input wire                          rd_release
 );
     localparam XW = $clog2(MAX_W);
@@ -52,7 +50,7 @@ module f_lirs_stream #(
 
     wire                 tready, desc_valid, desc_bank, in_frame;
     wire [15:0]          desc_frame_id, desc_flags, desc_width, desc_height;
-    wire [RW-1:0]        desc_n_runs, rowend_a, rowend_b;
+    wire [RW-1:0]        desc_n_runs;
     wire [XW+YW:0]       m00;
     wire [2*XW+YW:0]     m10;
     wire [XW+2*YW:0]     m01;
@@ -69,7 +67,7 @@ module f_lirs_stream #(
     wire [7:0]           d_iter;
     wire [16:0]          d_eq, d_cs, d_iso;
     wire [31:0]          d_area, dropped;
-    wire [2*XW-1:0]      run_a, run_b;
+    wire [YW+2*XW-1:0]   rd_data;
 
     lirs_stream #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) dut (
         .clk(clk), .rst(rst),
@@ -86,8 +84,7 @@ module f_lirs_stream #(
         .desc_xmin(xmin), .desc_xmax(xmax), .desc_ymin(ymin), .desc_ymax(ymax),
         .desc_alpha(d_alpha), .desc_iter_limit(d_iter), .desc_eq_thr(d_eq), .desc_cs_thr(d_cs),
         .desc_iso_thr(d_iso), .desc_min_area(d_area), .desc_ref_angle(d_ref),
-        .rd_row_a(rd_row_a), .rowend_a(rowend_a), .rd_run_a(rd_run_a), .run_a(run_a),
-        .rd_row_b(rd_row_b), .rowend_b(rowend_b), .rd_run_b(rd_run_b), .run_b(run_b),
+        .rd_addr(rd_addr), .rd_data(rd_data),
         .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
     wire [DW-1:0] desc = {desc_bank, desc_frame_id, desc_flags, desc_width, desc_height, desc_n_runs,

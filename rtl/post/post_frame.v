@@ -1,9 +1,10 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
 // The post-frame stage (SPEC 4): the engine post_seq runs the program of post_frame.lst once per closed
 // frame; this module gives it its ports and events.
 //
-//   input ports   desc.*  the descriptor of the frame (held by the streaming stage until it is freed)
+//   input ports   desc.*  the descriptor of the frame, as it was at take_frame
 //                 walk.*  the sums of the last table_walk pass
 //   output ports  rec.*   the record buffer of result_pack
 //                 walk.*  the line and the mirror centre of the next table_walk pass
@@ -71,22 +72,22 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
                      E_SEND = 3'd5;
 
     // ---------------------------------------------------------------- the engine
-    wire [9:0]  in_addr, out_addr;
-    wire [15:0] out_data;
+    wire [9:0]  in_addr, out_addr, x_ra, x_rb, x_wa;
+    wire [15:0] out_data, x_da, x_db, x_wd;
     reg  [15:0] in_data;
-    wire        out_we, ev_valid, ev_ready;
+    wire        out_we, ev_valid, ev_ready, x_we, walking;
     wire [2:0]  ev_code;
     post_seq #(.PROG_DEPTH(POST_PROG_DEPTH), .REGS_DEPTH(POST_REGS_DEPTH), .PW(POST_PW), .PROG(POST_PROG),
                .REGS(POST_REGS)) u_seq (
         .clk(clk), .rst(rst), .in_addr(in_addr), .in_data(in_data), .out_we(out_we), .out_addr(out_addr),
-        .out_data(out_data), .ev_valid(ev_valid), .ev_code(ev_code), .ev_ready(ev_ready));
+        .out_data(out_data), .ev_valid(ev_valid), .ev_code(ev_code), .ev_ready(ev_ready),
+        .ext_en(walking), .ext_ra(x_ra), .ext_rb(x_rb), .ext_da(x_da), .ext_db(x_db), .ext_we(x_we),
+        .ext_wa(x_wa), .ext_wd(x_wd));
 
-    // ---------------------------------------------------------------- input ports (two cycles, like the RAM)
-    reg  [16*64-1:0] dflat;                            // limbs 0 .. 63: the descriptor
-    reg  [16*32-1:0] wflat;                            // limbs 64 .. 95: the walk's sums
-    wire [NW-1:0]    w_overlap, w_np, w_nq;
-    wire [MW10:0]    w_xp2, w_xq2;
-    wire [MW01-1:0]  w_yp, w_yq;
+    // ---------------------------------------------------------------- input ports (three cycles)
+    // the descriptor's limbs, kept from take_frame on (flip-flops without logic: the descriptor's bank
+    // multiplexer in the stream does not reach the port multiplexer, and zero limbs cost nothing)
+    reg  [16*64-1:0] dflat, dq;
     always @* begin
         dflat = {16 * 64{1'b0}};
         dflat[16*PIN_DESC_FRAME_ID +: 16]  = desc_frame_id;
@@ -116,53 +117,45 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         dflat[16*PIN_DESC_M21 +: MW21]     = desc_m21;
         dflat[16*PIN_DESC_M12 +: MW12]     = desc_m12;
         dflat[16*PIN_DESC_M03 +: MW03]     = desc_m03;
-        wflat = {16 * 32{1'b0}};
-        wflat[16*(PIN_WALK_OVERLAP - PIN_WALK_BASE) +: NW] = w_overlap;
-        wflat[16*(PIN_WALK_NP - PIN_WALK_BASE) +: NW]      = w_np;
-        wflat[16*(PIN_WALK_XP2 - PIN_WALK_BASE) +: MW10 + 1] = w_xp2;
-        wflat[16*(PIN_WALK_YP - PIN_WALK_BASE) +: MW01]    = w_yp;
-        wflat[16*(PIN_WALK_NQ - PIN_WALK_BASE) +: NW]      = w_nq;
-        wflat[16*(PIN_WALK_XQ2 - PIN_WALK_BASE) +: MW10 + 1] = w_xq2;
-        wflat[16*(PIN_WALK_YQ - PIN_WALK_BASE) +: MW01]    = w_yq;
     end
-    reg  [9:0] in_a;
+    reg  [5:0]  in_a;                                   // the address, then its decode, then the limb
+    reg  [63:0] in_sel;
+    reg  [15:0] in_or;
+    integer     l, k;                                   // one loop variable per always block
+    always @* begin
+        in_or = 16'd0;
+        for (l = 0; l < 64; l = l + 1) in_or = in_or | (dq[16*l +: 16] & {16{in_sel[l]}});
+    end
     always @(posedge clk) begin
-        in_a    <= in_addr;
-        in_data <= (in_a < PIN_WALK_BASE) ? dflat[16*in_a[5:0] +: 16] : wflat[16*in_a[4:0] +: 16];
+        in_a <= in_addr[5:0];                           // (the descriptor has 64 limbs at most)
+        for (k = 0; k < 64; k = k + 1) in_sel[k] <= (in_a == k[5:0]);
+        in_data <= in_or;
     end
-
-    // ---------------------------------------------------------------- output ports
-    reg  [16*16-1:0] wpar;                             // the walk's parameters, written by limbs
-    wire [9:0] wp = out_addr - POUT_WALK_BASE;
-    always @(posedge clk)
-        if (out_we && out_addr >= POUT_WALK_BASE) wpar[16*wp[3:0] +: 16] <= out_data;
 
     // ---------------------------------------------------------------- events
     wire walk_done, send_ok;
-    reg  walk_go, walk_started;
-    assign ev_ready = (ev_code == E_TAKE) ? desc_valid :
-                      (ev_code == E_WALK_OV || ev_code == E_WALK) ? walk_started && walk_done && !walk_go :
-                      (ev_code == E_SEND) ? send_ok : 1'b1;
-    wire ev_done = ev_valid && ev_ready;
+    reg  walk_go, walk_started, ev_ok;
+    assign ev_ready = ev_ok;                           // registered: nothing reaches the engine's sequencer
+    wire ev_done = ev_valid && ev_ok;
+    assign walking = walk_started;
     always @(posedge clk) begin
-        walk_go    <= ev_valid && (ev_code == E_WALK_OV || ev_code == E_WALK) && !walk_started && !rst;
+        ev_ok <= ev_valid && !ev_ok && !rst &&
+                 ((ev_code == E_TAKE) ? desc_valid :
+                  (ev_code == E_WALK_OV || ev_code == E_WALK) ? walk_started && walk_done && !walk_go :
+                  (ev_code == E_SEND) ? send_ok : 1'b1);
+        walk_go    <= ev_valid && (ev_code == E_WALK_OV || ev_code == E_WALK) && !walk_started && !walk_go && !rst;
         if (rst || ev_done) walk_started <= 1'b0;
         else if (walk_go) walk_started <= 1'b1;
         desc_ready <= ev_done && ev_code == E_FREE && !rst;
+        if (ev_done && ev_code == E_TAKE) dq <= dflat;
         rd_release <= ev_done && ev_code == E_RELEASE && !rst;
     end
 
     table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_walk (
-        .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV), .n_runs(desc_n_runs),
-        .cx2(wpar[16*(POUT_WALK_CX2 - POUT_WALK_BASE) +: XW + 1]),
-        .cy2(wpar[16*(POUT_WALK_CY2 - POUT_WALK_BASE) +: YW + 1]),
-        .d(wpar[16*(POUT_WALK_D - POUT_WALK_BASE) +: D_W]),
-        .rc(wpar[16*(POUT_WALK_RC - POUT_WALK_BASE) +: D_W]),
-        .qc(wpar[16*(POUT_WALK_QC - POUT_WALK_BASE) +: LINE_W + 1]),
-        .q0(wpar[16*(POUT_WALK_Q0 - POUT_WALK_BASE) +: Q_W]),
-        .r0(wpar[16*(POUT_WALK_R0 - POUT_WALK_BASE) +: D_W]),
-        .rd_addr(rd_addr), .rd_data(rd_data), .done(walk_done), .overlap(w_overlap), .np(w_np), .xp2(w_xp2),
-        .yp(w_yp), .nq(w_nq), .xq2(w_xq2), .yq(w_yq));
+        .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV),
+        .n_runs(dq[16*PIN_DESC_N_RUNS +: RW]),
+        .rd_addr(rd_addr), .rd_data(rd_data), .done(walk_done), .rf_ra(x_ra), .rf_rb(x_rb), .rf_da(x_da),
+        .rf_db(x_db), .rf_we(x_we), .rf_wa(x_wa), .rf_wd(x_wd));
 
     wire pack_busy;
     result_pack u_pack (
@@ -173,6 +166,6 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
 
     // busy unless the engine waits for a frame and no record waits or leaves
     assign busy = !(ev_valid && ev_code == E_TAKE && !desc_valid) || pack_busy;
-    wire unused = &{1'b0, wpar, wp[9:4]};              // limbs above the fields' widths
+    wire unused = &{1'b0, in_addr[9:6]};
 endmodule
 `default_nettype wire

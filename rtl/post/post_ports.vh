@@ -1,5 +1,7 @@
+// SPDX-License-Identifier: Apache-2.0
 // Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit.
-// Port addresses of the post-frame engine (lirs/program/ports.py): limbs of 16 bits.
+// The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the
+// ports, and the register-file variables table_walk works on.
 /* verilator lint_off UNUSEDPARAM */
 localparam PIN_DESC_FRAME_ID = 0, PIN_DESC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_FLAGS = 1, PIN_DESC_FLAGS_LIMBS = 1;  // 16 bits
@@ -28,13 +30,6 @@ localparam PIN_DESC_M30 = 43, PIN_DESC_M30_LIMBS = 4;  // 61 bits
 localparam PIN_DESC_M21 = 47, PIN_DESC_M21_LIMBS = 4;  // 61 bits
 localparam PIN_DESC_M12 = 51, PIN_DESC_M12_LIMBS = 4;  // 61 bits
 localparam PIN_DESC_M03 = 55, PIN_DESC_M03_LIMBS = 4;  // 61 bits
-localparam PIN_WALK_OVERLAP = 64, PIN_WALK_OVERLAP_LIMBS = 2;  // 25 bits
-localparam PIN_WALK_NP = 66, PIN_WALK_NP_LIMBS = 2;  // 25 bits
-localparam PIN_WALK_XP2 = 68, PIN_WALK_XP2_LIMBS = 3;  // 38 bits
-localparam PIN_WALK_YP = 71, PIN_WALK_YP_LIMBS = 3;  // 37 bits
-localparam PIN_WALK_NQ = 74, PIN_WALK_NQ_LIMBS = 2;  // 25 bits
-localparam PIN_WALK_XQ2 = 76, PIN_WALK_XQ2_LIMBS = 3;  // 38 bits
-localparam PIN_WALK_YQ = 79, PIN_WALK_YQ_LIMBS = 3;  // 37 bits
 localparam POUT_REC_FLAGS = 0, POUT_REC_FLAGS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FRAME_ID = 1, POUT_REC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam POUT_REC_WIDTH = 2, POUT_REC_WIDTH_LIMBS = 1;  // 16 bits
@@ -64,17 +59,20 @@ localparam POUT_REC_C21 = 60, POUT_REC_C21_LIMBS = 2;  // 24 bits
 localparam POUT_REC_OVERLAP = 62, POUT_REC_OVERLAP_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_SMALL = 64, POUT_REC_AREA_SMALL_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_LARGE = 66, POUT_REC_AREA_LARGE_LIMBS = 2;  // 32 bits
-localparam POUT_WALK_D = 128, POUT_WALK_D_LIMBS = 3;  // 44 bits
-localparam POUT_WALK_RC = 131, POUT_WALK_RC_LIMBS = 3;  // 44 bits
-localparam POUT_WALK_QC = 134, POUT_WALK_QC_LIMBS = 2;  // 21 bits
-localparam POUT_WALK_Q0 = 136, POUT_WALK_Q0_LIMBS = 3;  // 33 bits
-localparam POUT_WALK_R0 = 139, POUT_WALK_R0_LIMBS = 3;  // 44 bits
-localparam POUT_WALK_CX2 = 142, POUT_WALK_CX2_LIMBS = 1;  // 13 bits
-localparam POUT_WALK_CY2 = 143, POUT_WALK_CY2_LIMBS = 1;  // 13 bits
 localparam PIN_DESC_LIMBS = 59;
-localparam PIN_WALK_BASE = 64;
-localparam PIN_WALK_LIMBS = 18;
 localparam POUT_REC_HALVES = 68;
-localparam POUT_WALK_BASE = 128;
-localparam POUT_WALK_LIMBS = 16;
+localparam V_WALK_Q = 164, V_WALK_Q_LIMBS = 3;
+localparam V_WALK_R = 167, V_WALK_R_LIMBS = 3;
+localparam V_WALK_D = 170, V_WALK_D_LIMBS = 3;
+localparam V_WALK_RC = 173, V_WALK_RC_LIMBS = 3;
+localparam V_WALK_QC = 176, V_WALK_QC_LIMBS = 2;
+localparam V_WALK_CX2 = 178, V_WALK_CX2_LIMBS = 1;
+localparam V_WALK_CY2 = 179, V_WALK_CY2_LIMBS = 1;
+localparam V_NP = 180, V_NP_LIMBS = 2;
+localparam V_XP2 = 182, V_XP2_LIMBS = 3;
+localparam V_YP = 185, V_YP_LIMBS = 3;
+localparam V_NZ = 188, V_NZ_LIMBS = 1;
+localparam V_XZ = 189, V_XZ_LIMBS = 2;
+localparam V_YZ = 191, V_YZ_LIMBS = 2;
+localparam V_OVERLAP = 193, V_OVERLAP_LIMBS = 2;
 /* verilator lint_on UNUSEDPARAM */

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // post_seq: the post-frame engine (reference/lirs/program/isa.py). It runs the program compiled from
 // post_frame.lst one instruction at a time, one 16-bit limb per cycle, on a register file of 16-bit
@@ -24,14 +25,20 @@ module post_seq #(
 ) (
     input  wire        clk,
     input  wire        rst,
-    output wire [9:0]  in_addr,                        // input ports: data two cycles after the address
+    output wire [9:0]  in_addr,                        // input ports: data three cycles after the address
     input  wire [15:0] in_data,
     output reg         out_we,                         // output ports
     output reg  [9:0]  out_addr,
     output reg  [15:0] out_data,
     output wire        ev_valid,                       // an event waits for ev_ready
     output wire [2:0]  ev_code,
-    input  wire        ev_ready
+    input  wire        ev_ready,
+    input  wire        ext_en,                         // during an event, another unit uses the register
+    input  wire [9:0]  ext_ra, ext_rb,                 // file: both read ports and the write port
+    output wire [15:0] ext_da, ext_db,
+    input  wire        ext_we,
+    input  wire [9:0]  ext_wa,
+    input  wire [15:0] ext_wd
 );
     localparam PCW = $clog2(PROG_DEPTH);
     localparam RAW = $clog2(REGS_DEPTH);
@@ -48,7 +55,8 @@ module post_seq #(
 
     reg  [3:0]     op;
     reg  [9:0]     f_d, f_b;                           // the instruction's fields
-    reg  [2:0]     f_ev;                               // EV: the event (field a)
+    reg  [9:0]     f_a, f_an, a_first;                 // f_an: + na - 1, SHIFT's and BITLEN's first slot
+    reg            f_xa;
     reg  [3:0]     n1, na1, nb1;                       // limb counts 1 .. 8 (BR: n1 holds the condition)
     reg  [2:0]     nm1, nam1, nbm1;                    // the counts - 1 (as encoded)
     reg            f_sa, f_sb, f_rs;
@@ -56,7 +64,7 @@ module post_seq #(
     reg            c_sub, c_mul, c_shift, c_blen, c_logic, c_or;   // the ALU's result, decoded
     reg  [9:0]     idx;
 
-    localparam [2:0] S_FETCH = 3'd0, S_DECODE = 3'd1, S_ISSUE = 3'd2, S_COUNT = 3'd3, S_EVENT = 3'd4;
+    localparam [2:0] S_FETCH = 3'd0, S_DECODE = 3'd1, S_ISSUE = 3'd2, S_COUNT = 3'd3, S_EVENT = 3'd4, S_PRE = 3'd5;
     reg  [2:0]     state;
     reg  [3:0]     wait_n;                             // FETCH: the ROM's latency; COUNT: the count's
     reg  [3:0]     busy_n;                             // cycles until the last slot's write is done
@@ -67,6 +75,10 @@ module post_seq #(
     // ---------------------------------------------------------------- slot generator (state of the next slot)
     reg  [3:0]        j;                               // result limb; MUL: the column
     reg  signed [5:0] oa, ob;                          // limb offsets of the reads on ports A and B
+    reg  [9:0]        aa, ab;                          // their addresses, kept beside them (no adder in
+    function [9:0] at(input [9:0] base, input signed [5:0] off);   // front of the register file)
+        at = base + {{4{off[5]}}, off};
+    endfunction
     reg  [2:0]        pairs;                           // MUL: products left in the column after this one
     reg               col;                             // MUL: the column's correction-and-write slot
     reg               pre;                             // SHIFT: the sign-and-count slot
@@ -77,21 +89,27 @@ module post_seq #(
     endfunction
     wire signed [5:0] sna = $signed({2'b00, na1});
     wire signed [5:0] snb = $signed({2'b00, nb1});
-    // MUL, column k: products a_i b_(k-i) for i = lo .. hi; kept incrementally, with ca = na - 1 - k and
-    // cb = nb - 1 - k: the next column's lo grows once k >= nb - 1, its hi while k < na - 1
+    // MUL, column k: products a_i b_(k-i) for i = lo .. hi, kept incrementally: the next column's lo
+    // grows once k >= nb - 1, its hi while k < na - 1
     reg  [3:0]        m_lo;
     reg  signed [4:0] m_cnt;                           // hi - lo
     reg  signed [5:0] m_obs;                           // k - lo: the column's first b-limb
-    reg  signed [5:0] m_ca, m_cb;
-    reg               inc_lo, inc_hi;                  // cb <= 0, ca > 0
+    reg  signed [5:0] k_a, k_b, k_a1, k_b1;            // k - na, k - nb, and + 1 (= -ca, -cb)
+    reg               inc_lo, inc_hi;                  // the next column's k >= nb - 1, k < na - 1
     reg  [3:0]        nx_lo;                           // the next column's, a cycle after the column began
     reg  signed [4:0] nx_cnt;                          // (a column with products has a cycle before its
     reg  signed [5:0] nx_obs;                          //  last slot; the one without is the last)
+    reg  [9:0]        nx_aa, nx_ab;                    // and its first product's addresses
     always @(posedge clk) begin
         nx_lo  <= m_lo + {3'd0, inc_lo};
         nx_cnt <= m_cnt + $signed({4'd0, inc_hi}) - $signed({4'd0, inc_lo});
         nx_obs <= m_obs + 6'sd1 - $signed({5'd0, inc_lo});
+        nx_aa  <= base_a + {6'd0, m_lo} + {9'd0, inc_lo};
+        nx_ab  <= at(f_b, m_obs) + {9'd0, ~inc_lo};
     end
+    // the correction addresses of column k, base_a + k - nb and f_b + k - na, and of column k + 1 (the
+    // last column's own reads), counted along the columns
+    reg  [9:0]        f_am, f_am1, cor_a, cn_a, cor_b, cn_b;
     // the slot issued this cycle
     wire       issuing   = (state == S_ISSUE);
     wire       last_slot = (op == O_MUL) ? (col && j == {1'b0, nm1}) :
@@ -112,7 +130,7 @@ module post_seq #(
                T_COL = 16, T_CA = 15, T_CB = 14, T_PRE = 13, T_ALO = 12, T_AHI = 11, T_BX = 10, T_TA = 9,
                T_TB = 8, TW = 25;
     wire [TW-1:0] t_in = {issuing,                                       // valid
-                          s_res, s_res && op != O_CMP, s_out, s_idx,      // result limb, write, output, idx
+                          s_res, (s_res && op != O_CMP) || s_in, s_out, s_idx,   // result limb, write, output, idx
                           (op == O_SHIFT) ? (j == 4'd1) : (op == O_BITLEN) ? 1'b1 : (j == 4'd0),  // first result
                           last_slot, op == O_MUL && !col, op == O_MUL && col,
                           f_sb && in_a, f_sa && in_b,                    // MUL's corrections by a and by b
@@ -121,20 +139,23 @@ module post_seq #(
                           lanes && !in_b,                                // B limb above the top
                           reads_a && oa == $signed({3'd0, nam1}), ob == $signed({3'd0, nbm1}),  // top limbs
                           (op == O_SHIFT) ? j - 4'd1 : (op == O_BITLEN) ? 4'd0 : j, oa[3:0]};
-    // port addresses: the registered base and offset
-    wire [9:0] ra_addr = base_a + {{4{oa[5]}}, oa};
-    wire [9:0] rb_addr = f_b + {{4{ob[5]}}, ob};
-    assign in_addr = ra_addr;
+    assign in_addr = aa;
 
     // ---------------------------------------------------------------- register file
     reg            w_we;
     reg  [9:0]     w_addr;
     reg  [15:0]    w_data;
     wire [15:0]    rd_a, rd_b;
+    wire           ext = ext_en && (state == S_EVENT);  // the engine's own pipeline is empty then
+    wire [9:0]     ra = ext ? ext_ra : aa, rb = ext ? ext_rb : ab, wa = ext ? ext_wa : w_addr;
+    wire           we = ext ? ext_we : w_we;
+    wire [15:0]    wd = ext ? ext_wd : w_data;
     sdp_ram #(.DEPTH(REGS_DEPTH), .DW(16), .INIT(REGS)) u_ra (
-        .clk(clk), .we(w_we), .waddr(w_addr[RAW-1:0]), .wdata(w_data), .raddr(ra_addr[RAW-1:0]), .rdata(rd_a));
+        .clk(clk), .we(we), .waddr(wa[RAW-1:0]), .wdata(wd), .raddr(ra[RAW-1:0]), .rdata(rd_a));
     sdp_ram #(.DEPTH(REGS_DEPTH), .DW(16), .INIT(REGS)) u_rb (
-        .clk(clk), .we(w_we), .waddr(w_addr[RAW-1:0]), .wdata(w_data), .raddr(rb_addr[RAW-1:0]), .rdata(rd_b));
+        .clk(clk), .we(we), .waddr(wa[RAW-1:0]), .wdata(wd), .raddr(rb[RAW-1:0]), .rdata(rd_b));
+    assign ext_da = rd_a;
+    assign ext_db = rd_b;
 
     // ---------------------------------------------------------------- the slot's stages
     reg  [TW-1:0] tg1, tg2, tg3, tg4, tg5;
@@ -143,11 +164,13 @@ module post_seq #(
     mult16 u_mul (.clk(clk), .a(rd_a), .b(rd_b), .p(prod));
     always @(posedge clk) begin
         {tg1, tg2, tg3, tg4, tg5} <= rst ? {5 * TW{1'b0}} : {t_in, tg1, tg2, tg3, tg4};
-        a3 <= s_in ? in_data : rd_a;
+        a3 <= rd_a;
         b3 <= rd_b;
-        a4 <= a3;
+        a4 <= s_in ? in_data : a3;
         b4 <= b3;
     end
+    reg  signed [5:0] cq;                              // SHIFT: q of a count read from the register file
+    always @(posedge clk) cq <= q_of($signed(b3[15:4]));
 
     // cycle 4: the operands (a limb, 0, or the sign seen so far)
     reg         sign_a, sign_b;
@@ -235,7 +258,7 @@ module post_seq #(
                       (cond == 3'd3 && fl_z) || (cond == 3'd4 && !fl_z) || (cond == 3'd5 && (fl_n || fl_z)) ||
                       (cond == 3'd6 && !fl_n && !fl_z);
     assign ev_valid = (state == S_EVENT);
-    assign ev_code  = f_ev;
+    assign ev_code  = f_a[2:0];
 
     task fetch(input [PCW-1:0] target);
         begin
@@ -260,7 +283,9 @@ module post_seq #(
                 else if (busy_n <= 4'd2) begin
                     op     <= rom_q[3:0];
                     f_d    <= rom_q[13:4];
-                    f_ev   <= rom_q[16:14];
+                    f_a    <= rom_q[23:14];
+                    f_an   <= rom_q[23:14] + {7'd0, rom_q[39:37]};
+                    f_xa   <= rom_q[46];
                     f_b    <= rom_q[33:24];
                     n1     <= (rom_q[3:0] == O_BR) ? {1'b0, rom_q[36:34]} : {1'b0, rom_q[36:34]} + 4'd1;
                     na1    <= {1'b0, rom_q[39:37]} + 4'd1;
@@ -271,14 +296,21 @@ module post_seq #(
                     f_sa   <= rom_q[43];
                     f_sb   <= rom_q[44];
                     f_rs   <= rom_q[48];
-                    base_a <= rom_q[23:14] + (rom_q[46] ? idx : 10'd0);
                     c_sub   <= (rom_q[3:0] == O_SUB) || (rom_q[3:0] == O_CMP);
                     c_mul   <= (rom_q[3:0] == O_MUL);
                     c_shift <= (rom_q[3:0] == O_SHIFT);
                     c_blen  <= (rom_q[3:0] == O_BITLEN);
                     c_logic <= (rom_q[3:0] == O_AND) || (rom_q[3:0] == O_OR);
                     c_or    <= (rom_q[3:0] == O_OR);
-                    state  <= S_DECODE;
+                    state  <= S_PRE;
+                end
+                S_PRE: begin                                 // the addresses without the index
+                    a_first <= (c_shift || c_blen) ? f_an : f_a;
+                    f_am    <= f_a + {7'h7f, ~nbm1};
+                    f_am1   <= f_a - {7'd0, nbm1};
+                    cor_b   <= f_b + {7'h7f, ~nam1};
+                    cn_b    <= f_b - {7'd0, nam1};
+                    state   <= S_DECODE;
                 end
                 // the first slot's offsets; an instruction goes on once the last one's writes and flags
                 // are done
@@ -290,13 +322,20 @@ module post_seq #(
                     m_lo  <= 4'd0;
                     m_cnt <= 5'sd0;
                     m_obs <= 6'sd0;
-                    m_ca  <= sna - 6'sd1;
-                    m_cb  <= snb - 6'sd1;
+                    k_a   <= {3'b111, ~nam1};
+                    k_b   <= {3'b111, ~nbm1};
+                    k_a1  <= -$signed({3'd0, nam1});
+                    k_b1  <= -$signed({3'd0, nbm1});
                     inc_hi <= (na1 > 4'd1);
                     inc_lo <= (nb1 == 4'd1);
                     oa    <= (op == O_SHIFT || op == O_BITLEN) ? sna - 6'sd1 : 6'sd0;
                     ob    <= 6'sd0;
+                    aa    <= a_first + (f_xa ? idx : 10'd0);
+                    ab    <= f_b;
                     sr    <= f_b[3:0];
+                    base_a <= f_a + (f_xa ? idx : 10'd0);   // after the last instruction's IDX
+                    cor_a  <= f_am + (f_xa ? idx : 10'd0);
+                    cn_a   <= f_am1 + (f_xa ? idx : 10'd0);
                     if (busy_n == 4'd0 || (busy_n == 4'd1 && op != O_BR))     // BR: the flags too
                         case (op)
                             O_BR:   fetch(take ? f_d[PCW-1:0] : pc + 1'b1);
@@ -317,45 +356,52 @@ module post_seq #(
                     case (op)
                         O_MUL: if (!col && pairs != 3'd0) begin      // the column's next product
                             pairs <= pairs - 3'd1;
-                            oa <= oa + 6'sd1;
-                            ob <= ob - 6'sd1;
+                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
+                            {ob, ab} <= {ob - 6'sd1, ab - 10'd1};
                         end else if (!col) begin                     // its corrections and limb k
                             col <= 1'b1;
-                            oa  <= -(m_cb + 6'sd1);                  // k - nb
-                            ob  <= -(m_ca + 6'sd1);                  // k - na
+                            oa  <= k_b;
+                            ob  <= k_a;
+                            aa  <= cor_a;
+                            ab  <= cor_b;
                         end else begin                               // the next column
                             j     <= j + 4'd1;
                             m_lo  <= nx_lo;
                             m_cnt <= nx_cnt;
                             m_obs <= nx_obs;
-                            m_ca  <= m_ca - 6'sd1;
-                            m_cb  <= m_cb - 6'sd1;
-                            inc_hi <= (m_ca > 6'sd1);
-                            inc_lo <= (m_cb <= 6'sd1);
+                            {k_a, k_a1} <= {k_a1, k_a1 + 6'sd1};
+                            {k_b, k_b1} <= {k_b1, k_b1 + 6'sd1};
+                            inc_hi <= (k_a < -6'sd2);
+                            inc_lo <= (k_b >= -6'sd2);
                             pairs <= nx_cnt[2:0];
                             col   <= nx_cnt[4];                      // no products (the last column)
-                            oa    <= nx_cnt[4] ? -m_cb : $signed({2'b00, nx_lo});
-                            ob    <= nx_cnt[4] ? -m_ca : nx_obs;
+                            oa    <= nx_cnt[4] ? k_b1 : $signed({2'b00, nx_lo});
+                            ob    <= nx_cnt[4] ? k_a1 : nx_obs;
+                            aa    <= nx_cnt[4] ? cn_a : nx_aa;
+                            ab    <= nx_cnt[4] ? cn_b : nx_ab;
+                            {cor_a, cn_a} <= {cn_a, cn_a + 10'd1};
+                            {cor_b, cn_b} <= {cn_b, cn_b + 10'd1};
                         end
                         O_SHIFT: if (pre) begin
                             pre <= 1'b0;
                             oa  <= q_of($signed({{2{f_b[9]}}, f_b}) >>> 4);
-                            if (f_rs) begin                          // the count: b3, three cycles on
-                                wait_n <= 4'd2;
+                            aa  <= at(base_a, q_of($signed({{2{f_b[9]}}, f_b}) >>> 4));
+                            if (f_rs) begin                          // the count: cq, four cycles on
+                                wait_n <= 4'd3;
                                 state  <= S_COUNT;
                             end
                         end else begin
                             j  <= j + 4'd1;
-                            oa <= oa + 6'sd1;
+                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
                         end
                         O_BITLEN: begin
                             j  <= j + 4'd1;
-                            oa <= oa - 6'sd1;
+                            {oa, aa} <= {oa - 6'sd1, aa - 10'd1};
                         end
                         default: begin
                             j  <= j + 4'd1;
-                            oa <= oa + 6'sd1;
-                            ob <= ob + 6'sd1;
+                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
+                            {ob, ab} <= {ob + 6'sd1, ab + 10'd1};
                         end
                     endcase
                     if (last_slot) begin                            // fetch the next one meanwhile
@@ -365,7 +411,8 @@ module post_seq #(
                 end
                 S_COUNT: if (wait_n != 4'd0) wait_n <= wait_n - 4'd1;
                 else begin
-                    oa    <= q_of($signed(b3[15:4]));
+                    oa    <= cq;
+                    aa    <= at(base_a, cq);
                     sr    <= b3[3:0];
                     state <= S_ISSUE;
                 end
@@ -373,6 +420,6 @@ module post_seq #(
             endcase
         end
     end
-    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], rom_q[45], rom_q[47]};
+    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], rom_q[45], rom_q[47], f_a[9:3]};
 endmodule
 `default_nettype wire

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // result_pack (SPEC 4.9, 6.2): the record buffer and the AXI4-Stream record output.
 //
@@ -39,8 +40,8 @@ module result_pack (
     assign busy    = full != 2'b00;
 
     always @(posedge clk) begin
-        rd_pipe <= {rd_pipe[0], rd && !rst};
         if (rst) begin
+            rd_pipe       <= 2'b00;                    // a read in flight dies with a reset of any length
             full          <= 2'b00;
             wb            <= 1'b0;
             rb            <= 1'b0;
@@ -48,6 +49,7 @@ module result_pack (
             m_axis_tvalid <= 1'b0;
             m_axis_tlast  <= 1'b0;
         end else begin
+            rd_pipe <= {rd_pipe[0], rd};
             if (send) begin
                 full[wb] <= 1'b1;
                 wb       <= ~wb;

@@ -1,197 +1,401 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
-// table_walk (SPEC 4.5): one pass over a frame's line table for the post-frame engine.
+// table_walk (SPEC 4.5): one pass over a frame's line table, on the post-frame engine's register file
+// (the engine waits meanwhile and lends it both read ports and its write port).
 //
-// Every pass splits the runs by one candidate line: side A reads the runs in stream order (rows
-// ascending), a DDA follows q_y = floor(K_y / D), r_y from the first run's row (q0, r0) by
-// K_y+1 = K_y - (qc D + rc), and each run [xa, xb] of row y adds
-//     P (F > 0): [xa, min(xb, q - (r == 0))]        Q (F < 0): [max(xa, q + 1), xb]
-// to the counts N, the doubled x sums X2 = sum (lo + hi)(hi - lo + 1) and the y sums of its side.
-// A pass with the overlap also walks the table backwards (side B) and mirrors each run about the
-// centre (cx2, cy2): rows and intervals of both sides then ascend together, and merging them like two
-// sorted interval lists counts the part pixels whose mirror is a part pixel.
-// One table read port (data two cycles after the address), one read in flight per side.
-module table_walk (clk, rst, start, with_overlap, n_runs, cx2, cy2, d, rc, qc, q0, r0, rd_addr, rd_data, done,
-                   overlap, np, xp2, yp, nq, xq2, yq);
+// A pass splits the runs by one candidate line. The runs come in stream order (rows ascending); the
+// DDA of the line, q = floor(K_y / D), r = K_y - q D in the variables walk_q and walk_r, starts at the
+// first run's row and steps K_y+1 = K_y - (qc D + rc) a row at a time:
+//     r -= rc;  if that borrowed: r += D;  q -= qc + borrow
+// and a run [xa, xb] of row y adds its part on the side P (F > 0), [xa, min(xb, q - (r == 0))], to NP,
+// XP2 (twice its x sum, (lo + hi) n) and YP, and its pixel on the line (x = q when r = 0) to NZ, XZ,
+// YZ. A pass with the overlap also reads the table backwards and mirrors each run about (cx2, cy2):
+// rows and intervals then ascend on both sides, and merging the two sorted lists adds the length of
+// every common part to overlap (the mirror count of SPEC 4.5).
+//
+// Every addition is limb-serial, a limb a cycle: read (ports A and B), add four cycles on, write the
+// cycle after. The sums' additions follow each other directly; the DDA's, whose results the walk uses,
+// and one on the variable just written wait until the additions before them are done.
+module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done, rf_ra, rf_rb, rf_da, rf_db,
+                   rf_we, rf_wa, rf_wd);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
 `include "lirs_widths.vh"
+`include "post_ports.vh"
 
-    input  wire                    clk;
-    input  wire                    rst;
-    input  wire                    start;            // a pass; the parameters hold until done
-    input  wire                    with_overlap;
-    input  wire [RW-1:0]           n_runs;
-    input  wire [XW:0]             cx2;
-    input  wire [YW:0]             cy2;
-    input  wire [D_W-1:0]          d;                // D = S N
-    input  wire [D_W-1:0]          rc;               // 0 <= rc < D
-    input  wire signed [LINE_W:0]  qc;               // C N = qc D + rc
-    input  wire signed [Q_W-1:0]   q0;               // q0, r0 = divmod(K_y0, D)
-    input  wire [D_W-1:0]          r0;
-    output wire [RW-1:0]           rd_addr;
-    input  wire [YW+2*XW-1:0]      rd_data;          // {y, xb, xa}
-    output reg                     done;             // the pass is complete (and after a reset)
-    output reg  [NW-1:0]           overlap;
-    output reg  [NW-1:0]           np;
-    output reg  [MW10:0]           xp2;
-    output reg  [MW01-1:0]         yp;
-    output reg  [NW-1:0]           nq;
-    output reg  [MW10:0]           xq2;
-    output reg  [MW01-1:0]         yq;
+    input  wire               clk;
+    input  wire               rst;
+    input  wire               start;               // a pass (the engine waits for done)
+    input  wire               with_overlap;
+    input  wire [RW-1:0]      n_runs;
+    output wire [RW-1:0]      rd_addr;             // line table: {y, xb, xa} two cycles after the address
+    input  wire [YW+2*XW-1:0] rd_data;
+    output reg                done;                // the pass is complete (and after a reset)
+    output reg  [9:0]         rf_ra, rf_rb;        // register file: data two cycles after the address
+    input  wire [15:0]        rf_da, rf_db;
+    output reg                rf_we;
+    output reg  [9:0]         rf_wa;
+    output reg  [15:0]        rf_wd;
 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_check ();
-    localparam CW = XW + 2;                            // signed x of a mirrored run: -(MAX_W-1) .. 2 MAX_W
+    localparam CW = XW + 2;                        // signed x: -(MAX_W-1) .. 2 MAX_W
     localparam YC = YW + 2;
 
-    // ---------------------------------------------------------------- reads: A forwards, B backwards
-    reg  [RW-1:0] pa;                                  // next run of side A
-    reg  [RW:0]   pb;                                  // next run of side B + 1 (0: none left)
-    reg           a_v, b_v, a_wait, b_wait, a_split;   // a run held / read in flight / split done
-    reg  [1:0]    rd_pipe, rd_side;                    // reads in flight, their side (1 = B)
-    reg           running, ov;
-    wire          a_more = (pa != n_runs);
-    wire          b_more = ov && (pb != {(RW + 1){1'b0}});
-    wire          a_issue = running && !a_v && !a_wait && a_more;
-    wire          b_issue = running && !b_v && !b_wait && b_more && !a_issue;
-    assign rd_addr = a_issue ? pa : pb[RW-1:0] - 1'b1;
-    wire [YW-1:0] r_y  = rd_data[2*XW +: YW];
-    wire [XW-1:0] r_xb = rd_data[XW +: XW];
-    wire [XW-1:0] r_xa = rd_data[0 +: XW];
-
-    reg  [YW-1:0] ay;
-    reg  [XW-1:0] axa, axb;
-    reg  signed [YC-1:0] by;                           // side B mirrored: cy2 - y, [cx2 - xb, cx2 - xa]
-    reg  signed [CW-1:0] bxa, bxb;
-
-    // ---------------------------------------------------------------- DDA of the line
-    reg  [YW-1:0]           dy;                        // the row q, r belong to
-    reg                     d_init;                    // the first run's row is the DDA's row
-    reg  signed [Q_W-1:0]   q;
-    reg  [D_W-1:0]          r;
-    wire signed [D_W+1:0]   r_sub = $signed({2'b00, r}) - $signed({2'b00, rc});
-    wire signed [D_W+1:0]   r_add = r_sub + $signed({2'b00, d});      // in [0, D) when r_sub < 0
-    wire                    borrow = r_sub[D_W+1];
-    wire                    d_step = a_v && !a_split && d_init && (dy != ay);
-
-    // ---------------------------------------------------------------- merge (the overlap)
-    wire signed [YC-1:0] ays = $signed({2'b00, ay});
-    wire signed [CW-1:0] axas = $signed({2'b00, axa});
-    wire signed [CW-1:0] axbs = $signed({2'b00, axb});
-    wire          b_gone = !b_v && !b_wait && !b_more;
-    wire          merge = a_v && a_split && (b_v || b_gone);
-    wire          same_row = b_v && (ays == by);
-    wire          pop_a = merge && (b_gone || (ays < by) || (same_row && axbs < bxb));
-    wire          pop_b = merge && b_v && !pop_a;
-    wire signed [CW-1:0] lo_ab = (axas > bxa) ? axas : bxa;
-    wire signed [CW-1:0] hi_ab = (axbs < bxb) ? axbs : bxb;
-    wire signed [CW:0]   len_ab = hi_ab - lo_ab + 1;
-
-    // ---------------------------------------------------------------- split of the held A run
-    // q clamped into [-1, 2^XW] keeps the comparisons XW + 2 bits wide; the bounds do not change
-    localparam signed [Q_W-1:0] Q_LO = -1;
-    localparam signed [Q_W-1:0] Q_HI = {{(Q_W - XW - 1){1'b0}}, 1'b1, {XW{1'b0}}};
-    wire signed [CW-1:0] qcl = (q < Q_LO) ? Q_LO[CW-1:0] : (q > Q_HI) ? Q_HI[CW-1:0] : q[CW-1:0];
-    wire                 rz  = (r == {D_W{1'b0}});
-    wire signed [CW-1:0] p_hi = (axbs < qcl - $signed({{(CW-1){1'b0}}, rz})) ? axbs : qcl - $signed({{(CW-1){1'b0}}, rz});
-    wire signed [CW-1:0] q_lo = (axas > qcl + 1) ? axas : qcl + 1;
-    wire signed [CW:0]   n_p = p_hi - axas + 1;
-    wire signed [CW:0]   n_q = axbs - q_lo + 1;
-    wire                 split = a_v && !a_split && (!d_init || dy == ay);
-    // the two sides one cycle apart through the multipliers: (lo + hi) n and y n
-    reg                  s_v;                          // side Q's cycle (side P's is the split's)
-    reg  [XW:0]          sq_n, sq_s;                   // side Q's count and lo + hi, for its cycle
-    reg  [YW-1:0]        s_y;
-    wire [XW:0]          np_c = n_p[CW] ? {(XW + 1){1'b0}} : n_p[XW:0];
-    wire [XW:0]          nq_c = n_q[CW] ? {(XW + 1){1'b0}} : n_q[XW:0];
-    wire [XW:0]          m_n  = s_v ? sq_n : np_c;
-    wire [XW:0]          m_s  = s_v ? sq_s : (axa + p_hi[XW:0]);
-    wire                 m_v  = s_v || split;
-    wire [31:0]          px, py;
-    mult16 u_mx (.clk(clk), .a({{(15 - XW){1'b0}}, m_s}), .b({{(15 - XW){1'b0}}, m_n}), .p(px));
-    mult16 u_my (.clk(clk), .a({{(16 - YW){1'b0}}, s_v ? s_y : ay}), .b({{(15 - XW){1'b0}}, m_n}), .p(py));
-    reg  [1:0]           m_pv, m_pq;                   // the multipliers' two stages: valid, side Q
-    reg  [XW:0]          m_n1, m_n2;
-
-    always @(posedge clk) begin
-        // reads come back two cycles after their address
-        rd_pipe <= {rd_pipe[0], (a_issue || b_issue) && !rst && !start};
-        rd_side <= {rd_side[0], b_issue};
-        if (rst || start) begin
-            running <= !rst;
-            ov      <= with_overlap;
-            pa      <= {RW{1'b0}};
-            pb      <= {1'b0, n_runs};
-            {a_v, b_v, a_wait, b_wait, a_split, d_init, s_v} <= 7'd0;
-            q       <= q0;
-            r       <= r0;
-            overlap <= {NW{1'b0}};
-            {np, nq} <= {2 * NW{1'b0}};
-            {xp2, xq2} <= {2 * (MW10 + 1){1'b0}};
-            {yp, yq} <= {2 * MW01{1'b0}};
-            rd_pipe <= 2'b00;
-            done    <= !start;
-        end else begin
-            if (a_issue) begin
-                a_wait <= 1'b1;
-                pa     <= pa + 1'b1;
-            end
-            if (b_issue) begin
-                b_wait <= 1'b1;
-                pb     <= pb - 1'b1;
-            end
-            if (rd_pipe[1] && !rd_side[1]) begin
-                {ay, axb, axa} <= {r_y, r_xb, r_xa};
-                a_v    <= 1'b1;
-                a_wait <= 1'b0;
-            end
-            if (rd_pipe[1] && rd_side[1]) begin
-                by     <= $signed({1'b0, cy2}) - $signed({2'b00, r_y});
-                bxa    <= $signed({1'b0, cx2}) - $signed({2'b00, r_xb});
-                bxb    <= $signed({1'b0, cx2}) - $signed({2'b00, r_xa});
-                b_v    <= 1'b1;
-                b_wait <= 1'b0;
-            end
-            if (d_step) begin
-                dy <= dy + 1'b1;
-                r  <= borrow ? r_add[D_W-1:0] : r_sub[D_W-1:0];
-                q  <= q - {{(Q_W - LINE_W - 1){qc[LINE_W]}}, qc} - {{(Q_W - 1){1'b0}}, borrow};
-            end
-            if (split) begin
-                a_split <= 1'b1;
-                if (!d_init) begin
-                    d_init <= 1'b1;
-                    dy     <= ay;
-                end
-                sq_n <= nq_c;
-                sq_s <= q_lo[XW:0] + axb;
-                s_y  <= ay;
-            end
-            s_v <= split;
-            if (pop_a) {a_v, a_split} <= 2'b00;
-            if (pop_b) b_v <= 1'b0;
-            if (merge && same_row && !len_ab[CW]) overlap <= overlap + {{(NW - XW - 1){1'b0}}, len_ab[XW:0]};
-            m_pv <= {m_pv[0], m_v};
-            m_pq <= {m_pq[0], s_v};
-            m_n1 <= m_n;
-            m_n2 <= m_n1;
-            if (m_pv[1] && !m_pq[1]) begin
-                np  <= np + {{(NW - XW - 1){1'b0}}, m_n2};
-                xp2 <= xp2 + {{(MW10 - 2 * XW - 1){1'b0}}, px[2*XW+1:0]};
-                yp  <= yp + {{(MW01 - XW - YW - 1){1'b0}}, py[XW+YW:0]};
-            end
-            if (m_pv[1] && m_pq[1]) begin
-                nq  <= nq + {{(NW - XW - 1){1'b0}}, m_n2};
-                xq2 <= xq2 + {{(MW10 - 2 * XW - 1){1'b0}}, px[2*XW+1:0]};
-                yq  <= yq + {{(MW01 - XW - YW - 1){1'b0}}, py[XW+YW:0]};
-            end
-            // the pass ends once every A run is split, merged and summed
-            if (running && !a_more && !a_v && !a_wait && !s_v && m_pv == 2'b00 && !m_v) begin
-                running <= 1'b0;
-                done    <= 1'b1;
-            end
-        end
+    // ---------------------------------------------------------------- limb-serial additions
+    // X (n limbs at x) += K (a walk value, up to 32 bits) or += / -= Y (ny limbs at y, port B, extended
+    // by its sign when ysg), carry c0 into limb 0; a load only reads X. The walk starts an operation by
+    // its number (o_id); the next cycle decodes it.
+    localparam [3:0] OP_LOAD_Q = 4'd0, OP_LOAD_R = 4'd1, OP_LOAD_CX2 = 4'd2, OP_LOAD_CY2 = 4'd3,
+                     OP_R_RC = 4'd4, OP_R_D = 4'd5, OP_Q_QC = 4'd6, OP_NP = 4'd7, OP_XP2 = 4'd8, OP_YP = 4'd9,
+                     OP_NZ = 4'd10, OP_XZ = 4'd11, OP_YZ = 4'd12, OP_OVERLAP = 4'd13;
+    reg         o_go;
+    reg  [3:0]  o_id;
+    localparam [2:0] QL = V_WALK_Q_LIMBS, RL = V_WALK_R_LIMBS, DL = V_WALK_D_LIMBS, CL = V_WALK_RC_LIMBS,
+                     QCL = V_WALK_QC_LIMBS, NPL = V_NP_LIMBS, XP2L = V_XP2_LIMBS, YPL = V_YP_LIMBS,
+                     NZL = V_NZ_LIMBS, XZL = V_XZ_LIMBS, YZL = V_YZ_LIMBS, OVL = V_OVERLAP_LIMBS;
+    reg  [9:0]  u_x, u_y;                          // the operation being issued
+    reg  [2:0]  u_n, u_ny, u_i;
+    reg  [31:0] u_k;
+    reg         u_reg, u_sub, u_c0, u_ysg, u_wr, u_busy;
+    always @(posedge clk) begin                    // the addresses registered: the data comes three cycles
+        rf_ra <= u_x + {7'd0, u_i};                //   after the limb's issue
+        rf_rb <= u_y + {7'd0, u_i};
     end
-    wire unused = &{1'b0, len_ab[CW-1:XW+1], px[31:2*XW+2], py[31:XW+YW+1], r_add[D_W+1:D_W]};
+    // a limb four cycles on (the register file's data registered once more, near the adder): valid,
+    // first, last, its index, B beyond its limbs, B's top limb, K's limb
+    reg  [3:0]  l_v, l_first, l_last, l_bx, l_bt, l_wr;
+    reg  [2:0]  l_i [0:3];
+    reg  [15:0] l_k [0:3];
+    reg  [9:0]  l_wa [0:3];
+    reg  [3:0]  l_reg, l_sub, l_c0, l_ysg;
+    reg  [15:0] da, db;
+    reg         carry, sign_b;
+    always @(posedge clk) {da, db} <= {rf_da, rf_db};
+    wire [15:0] opb = l_reg[3] ? (l_bx[3] ? {16{l_ysg[3] & sign_b}} : db) : l_k[3];
+    wire [16:0] sum = {1'b0, da} + {1'b0, l_sub[3] ? ~opb : opb} + {16'd0, l_first[3] ? l_c0[3] : carry};
+    reg  [15:0] res [0:3];                         // the limbs of the last operation's result
+    reg         fin2;                              // fin a cycle on: res_q below is the result's
+    reg         res_z, res_c, fin;                 // all zero, carry out of the top limb, just finished
+    reg         r_v, r_first, r_last;
+    reg  [1:0]  r_i;
+    wire        in_flight = u_busy || l_v != 4'd0 || rf_we || r_v;
+    // an operation may start once the last one is issued, on the variable just written once that is done
+    wire        can_issue = !u_busy && !o_go;
+    wire        quiet = !in_flight && !o_go;
+    always @(posedge clk) begin
+        fin <= 1'b0;
+        if (rst) begin
+            u_busy <= 1'b0;
+            l_v    <= 4'd0;
+            rf_we  <= 1'b0;
+            r_v    <= 1'b0;
+        end else begin
+            if (o_go) begin
+                u_i    <= 3'd0;
+                u_busy <= 1'b1;
+                {u_reg, u_sub, u_c0, u_ysg, u_wr, u_y, u_ny, u_k} <= {4'b0000, 1'b1, 10'd0, 3'd1, 32'd0};
+                case (o_id)
+                    OP_LOAD_Q:   {u_x, u_n, u_wr} <= {V_WALK_Q[9:0], QL, 1'b0};
+                    OP_LOAD_R:   {u_x, u_n, u_wr} <= {V_WALK_R[9:0], RL, 1'b0};
+                    OP_LOAD_CX2: {u_x, u_n, u_wr} <= {V_WALK_CX2[9:0], 3'd1, 1'b0};
+                    OP_LOAD_CY2: {u_x, u_n, u_wr} <= {V_WALK_CY2[9:0], 3'd1, 1'b0};
+                    OP_R_RC:     {u_x, u_n, u_reg, u_y, u_ny, u_sub, u_c0} <=
+                                 {V_WALK_R[9:0], RL, 1'b1, V_WALK_RC[9:0], CL, 1'b1, 1'b1};
+                    OP_R_D:      {u_x, u_n, u_reg, u_y, u_ny} <= {V_WALK_R[9:0], RL, 1'b1, V_WALK_D[9:0], DL};
+                    OP_Q_QC:     {u_x, u_n, u_reg, u_y, u_ny, u_ysg, u_sub, u_c0} <=
+                                 {V_WALK_Q[9:0], QL, 1'b1, V_WALK_QC[9:0], QCL, 1'b1, 1'b1, !borrow};
+                    OP_NP:       {u_x, u_n, u_k} <= {V_NP[9:0], NPL, {{(31 - XW){1'b0}}, m_n}};
+                    OP_XP2:      {u_x, u_n, u_k} <= {V_XP2[9:0], XP2L, px};
+                    OP_YP:       {u_x, u_n, u_k} <= {V_YP[9:0], YPL, py};
+                    OP_NZ:       {u_x, u_n, u_k} <= {V_NZ[9:0], NZL, 32'd1};
+                    OP_XZ:       {u_x, u_n, u_k} <= {V_XZ[9:0], XZL, {{(32 - CW){1'b0}}, qcl}};
+                    OP_YZ:       {u_x, u_n, u_k} <= {V_YZ[9:0], YZL, {{(32 - YW){1'b0}}, ay}};
+                    default:     {u_x, u_n, u_k} <= {V_OVERLAP[9:0], OVL, {{(31 - CW){1'b0}}, c_len}};
+                endcase
+            end else if (u_busy) begin
+                u_i    <= u_i + 3'd1;
+                u_busy <= (u_i + 3'd1 != u_n);
+            end
+            l_v     <= {l_v[2:0], u_busy};
+            l_first <= {l_first[2:0], u_i == 3'd0};
+            l_last  <= {l_last[2:0], u_i + 3'd1 == u_n};
+            l_bx    <= {l_bx[2:0], u_i >= u_ny};
+            l_bt    <= {l_bt[2:0], u_i + 3'd1 == u_ny};
+            l_wr    <= {l_wr[2:0], u_wr};
+            l_reg   <= {l_reg[2:0], u_reg};
+            l_sub   <= {l_sub[2:0], u_sub};
+            l_c0    <= {l_c0[2:0], u_c0};
+            l_ysg   <= {l_ysg[2:0], u_ysg};
+            if (l_v[3]) begin
+                carry <= sum[16];
+                res_c <= sum[16];
+                if (l_bt[3]) sign_b <= db[15];
+            end
+            rf_we <= l_v[3] && l_wr[3];
+            // the result a cycle later, from the registered limb: the operation's end for the walk
+            r_v     <= l_v[3];
+            r_first <= l_first[3];
+            r_last  <= l_last[3];
+            r_i     <= l_i[3][1:0];
+            if (r_v) begin
+                res[r_i] <= rf_wd;
+                res_z    <= (r_first || res_z) && rf_wd == 16'd0;
+                fin      <= r_last;
+            end
+            fin2 <= fin;
+        end
+        l_i[0]  <= u_i;
+        l_i[1]  <= l_i[0];
+        l_i[2]  <= l_i[1];
+        l_i[3]  <= l_i[2];
+        l_k[0]  <= (u_i == 3'd0) ? u_k[15:0] : (u_i == 3'd1) ? u_k[31:16] : 16'd0;
+        l_k[1]  <= l_k[0];
+        l_k[2]  <= l_k[1];
+        l_k[3]  <= l_k[2];
+        l_wa[0] <= u_x + {7'd0, u_i};
+        l_wa[1] <= l_wa[0];
+        l_wa[2] <= l_wa[1];
+        l_wa[3] <= l_wa[2];
+        rf_wa   <= l_wa[3];
+        rf_wd   <= sum[15:0];
+    end
+
+    // ---------------------------------------------------------------- the pass
+    localparam [3:0] W_IDLE = 4'd0, W_INIT = 4'd1, W_AREAD = 4'd2, W_DDA = 4'd3, W_SPLIT = 4'd4, W_ACC = 4'd5,
+                     W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8;
+    reg  [3:0]  st;
+    reg  [2:0]  step;                              // the operation within a state
+    reg  [1:0]  wait_n;
+    reg         ov;
+    reg  [RW-1:0] pa;                              // next A run
+    reg  [RW:0]   pb;                              // next B run + 1 (0: none left)
+    reg         rd_b;                              // the read in flight is side B's
+    reg         a_end, b_left;                     // pa = n_runs, pb != 0 (registered: no compare in
+    always @(posedge clk) begin                    // front of the walk's decisions)
+        a_end  <= (pa == n_runs);
+        b_left <= (pb != {(RW + 1){1'b0}});
+    end
+    assign rd_addr = rd_b ? pb[RW-1:0] - 1'b1 : pa;
+    reg  [YW-1:0] ay, dy;                          // the A run's row, the DDA's row
+    reg  [XW-1:0] axa, axb;
+    reg           b_v;                             // side B holds a run, mirrored:
+    reg  signed [YC-1:0] by;                       //   cy2 - y
+    reg  signed [CW-1:0] bxa, bxb;                 //   [cx2 - xb, cx2 - xa]
+    reg  [XW:0]   cx2;
+    reg  [YW:0]   cy2;
+    reg  signed [CW-1:0] qcl;                      // q of the DDA's row held to [-1, 2^XW]
+    reg           rz, d_init, borrow;
+    // the run's split: P = [xa, p_hi], the pixel on the line at qcl when z
+    wire signed [CW-1:0] sxa = $signed({2'b00, axa});
+    wire signed [CW-1:0] sxb = $signed({2'b00, axb});
+    reg  signed [CW-1:0] qm;                       // q - (r == 0), a cycle after the DDA moved
+    always @(posedge clk) qm <= qcl - $signed({{(CW - 1){1'b0}}, rz});
+    reg  signed [CW-1:0] p_hi;
+    reg  signed [CW:0]   n_p;
+    reg           z;
+    reg  [XW:0]   m_s, m_n;
+    wire [31:0]   px, py;
+    mult16 u_mx (.clk(clk), .a({{(15 - XW){1'b0}}, m_s}), .b({{(15 - XW){1'b0}}, m_n}), .p(px));
+    mult16 u_my (.clk(clk), .a({{(16 - YW){1'b0}}, ay}), .b({{(15 - XW){1'b0}}, m_n}), .p(py));
+    // merge, from registers compared the cycle before: B on A's row, B ending before A (it leaves), the
+    // common part's length
+    wire signed [YC-1:0] ays = $signed({2'b00, ay});
+    reg           b_same, b_before, c_add;
+    reg  [1:0]    cmp_n;                           // cycles the comparisons have settled
+    reg  signed [CW-1:0] c_lo, c_hi;
+    reg  signed [CW:0]   c_len;
+    always @(posedge clk) begin
+        b_same   <= (by == ays);
+        b_before <= (by < ays) || (by == ays && bxb < sxb);
+        c_lo     <= (sxa > bxa) ? sxa : bxa;
+        c_hi     <= (sxb < bxb) ? sxb : bxb;
+        c_len    <= c_hi - c_lo + 1;
+        c_add    <= b_same && !c_len[CW] && c_len != 0;
+    end
+
+    // the operation a state issues (o_id follows the state every cycle; o_go says when)
+    function [3:0] op_of(input [3:0] st_, input [2:0] step_);
+        case (st_)
+            W_INIT:  op_of = (step_ == 3'd0) ? OP_LOAD_Q : (step_ == 3'd1) ? OP_LOAD_R :
+                             (step_ == 3'd2) ? OP_LOAD_CX2 : OP_LOAD_CY2;
+            W_DDA:   op_of = (step_ == 3'd0) ? OP_R_RC : (step_ == 3'd2) ? OP_R_D : OP_Q_QC;
+            W_ACC:   op_of = OP_NP + {1'b0, step_};
+            default: op_of = OP_OVERLAP;
+        endcase
+    endfunction
+    task read_run(input side_b);
+        begin
+            rd_b   <= side_b;
+            wait_n <= 2'd2;
+        end
+    endtask
+
+    // q (three limbs) held to [-1, 2^XW]
+    reg  signed [CW-1:0] res_q;                    // the result as a q (three limbs), held to [-1, 2^XW]
+    always @(posedge clk)
+        res_q <= res[2][15] ? -1 : (res[2] != 16'd0 || res[1] != 16'd0 || res[0] > (16'd1 << XW)) ? (1 << XW) :
+                 res[0][CW-1:0];
+    always @(posedge clk) begin
+        o_go <= 1'b0;
+        o_id <= op_of(st, step);
+        if (rst) begin
+            st   <= W_IDLE;
+            done <= 1'b1;
+        end else case (st)
+            W_IDLE: if (start) begin
+                done   <= 1'b0;
+                ov     <= with_overlap;
+                pa     <= {RW{1'b0}};
+                pb     <= {1'b0, n_runs};
+                b_v    <= 1'b0;
+                cmp_n  <= 2'd0;
+                d_init <= 1'b0;
+                step   <= 3'd0;
+                st     <= W_INIT;
+            end
+            // the DDA's q and r of the first row, and the mirror centre: loads, one after the other
+            W_INIT: if (can_issue) begin
+                step <= step + 3'd1;
+                case (step)
+                    3'd0: o_go <= 1'b1;   // OP_LOAD_Q
+                    3'd1: if (fin2) begin
+                        qcl <= res_q;
+                        o_go <= 1'b1;   // OP_LOAD_R
+                    end else step <= step;
+                    3'd2: if (fin) begin
+                        rz <= res_z;
+                        o_go <= 1'b1;   // OP_LOAD_CX2
+                    end else step <= step;
+                    3'd3: if (fin) begin
+                        cx2 <= res[0][XW:0];
+                        o_go <= 1'b1;   // OP_LOAD_CY2
+                    end else step <= step;
+                    default: if (fin) begin
+                        cy2 <= res[0][YW:0];
+                        read_run(1'b0);
+                        st  <= W_AREAD;
+                    end else step <= step;
+                endcase
+            end
+            W_AREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
+            else if (a_end) st <= W_FINISH;
+            else begin
+                {ay, axb, axa} <= rd_data;
+                pa   <= pa + 1'b1;
+                step <= 3'd0;
+                st   <= W_DDA;
+            end
+            // a row on: r -= rc; if that borrowed: r += D (on r: after its write); q -= qc + borrow
+            W_DDA: if (!d_init) begin
+                d_init <= 1'b1;
+                dy     <= ay;
+                st     <= W_SPLIT;
+            end else if (dy == ay && step == 3'd0) begin
+                st <= W_SPLIT;
+            end else case (step)
+                3'd0: if (quiet) begin                                  // its fin is then the next one
+                    o_go <= 1'b1;   // OP_R_RC
+                    step <= 3'd1;
+                end
+                3'd1: if (fin) begin
+                    borrow <= !res_c;
+                    rz     <= res_z;
+                    step   <= 3'd2;
+                end
+                3'd2: if (quiet) begin
+                    if (borrow) o_go <= 1'b1;   // OP_R_D
+                    step <= borrow ? 3'd3 : 3'd4;
+                end
+                3'd3: if (fin) begin
+                    rz   <= res_z;
+                    step <= 3'd4;
+                end
+                3'd4: if (can_issue) begin
+                    o_go <= 1'b1;   // OP_Q_QC
+                    step <= 3'd5;
+                end
+                default: if (fin2) begin
+                    qcl  <= res_q;
+                    dy   <= dy + 1'b1;
+                    step <= 3'd0;
+                end
+            endcase
+            // the bounds, then the two products (the multipliers' two registers)
+            W_SPLIT: begin
+                step <= step + 3'd1;
+                case (step)
+                    3'd0: begin
+                        p_hi <= (sxb < qm) ? sxb : qm;
+                        z    <= rz && (sxa <= qcl) && (qcl <= sxb);
+                    end
+                    3'd1: begin
+                        n_p <= p_hi - sxa + 1;
+                        m_s <= axa + p_hi[XW:0];
+                    end
+                    3'd2: m_n <= n_p[CW] ? {(XW + 1){1'b0}} : n_p[XW:0];
+                    3'd3, 3'd4: ;
+                    default: begin
+                        step <= 3'd0;
+                        st   <= W_ACC;
+                    end
+                endcase
+            end
+            // the sums, each on its own variable: one after the other without waiting
+            W_ACC: if (can_issue) begin
+                step <= step + 3'd1;
+                case (step)
+                    3'd0: if (m_n != 0) o_go <= 1'b1;   // OP_NP
+                    3'd1: if (m_n != 0) o_go <= 1'b1;   // OP_XP2
+                    3'd2: if (m_n != 0) o_go <= 1'b1;   // OP_YP
+                    3'd3: if (z) o_go <= 1'b1;   // OP_NZ
+                    3'd4: if (z) o_go <= 1'b1;   // OP_XZ
+                    3'd5: if (z) o_go <= 1'b1;   // OP_YZ
+                    default: begin
+                        step <= 3'd0;
+                        if (ov) st <= W_MERGE;
+                        else begin
+                            read_run(1'b0);
+                            st <= W_AREAD;
+                        end
+                    end
+                endcase
+            end
+            // merge: a B run ending before the A run leaves, adding their common part; one on the row
+            // reaching past it adds its common part and stays for the next A run
+            W_MERGE: if (!b_v && b_left) begin
+                read_run(1'b1);
+                st <= W_BREAD;
+            end else if (b_v && cmp_n != 2'd3) begin
+                cmp_n <= cmp_n + 2'd1;                                  // the comparisons settle
+            end else if (!b_v || !(b_before || b_same)) begin
+                cmp_n <= 2'd0;
+                read_run(1'b0);
+                st <= W_AREAD;
+            end else if (quiet) begin
+                if (c_add) o_go <= 1'b1;   // OP_OVERLAP
+                cmp_n <= 2'd0;
+                if (b_before) b_v <= 1'b0;
+                else begin
+                    read_run(1'b0);
+                    st <= W_AREAD;
+                end
+            end
+            W_BREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
+            else begin
+                by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_data[2*XW +: YW]});
+                bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_data[XW +: XW]});
+                bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_data[0 +: XW]});
+                b_v <= 1'b1;
+                pb  <= pb - 1'b1;
+                st  <= W_MERGE;
+            end
+            default: if (quiet) begin                                  // W_FINISH: the writes are done
+                done <= 1'b1;
+                st   <= W_IDLE;
+            end
+        endcase
+    end
+    wire unused = &{1'b0, p_hi[CW-1:XW+1]};
 endmodule
 `default_nettype wire

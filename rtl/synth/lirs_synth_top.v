@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // Place-and-route wrapper of lirs_core for parts with few pins: every core input comes from a shift
 // register fed by the pin `din`, and all core outputs are XOR-folded into the registered pin `dout`.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Subcommands of `lirs`; each module defines register(subparsers)."""
 
 import argparse

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs bench: time per 1628x1236 single-part frame, float LIRS beside an OpenCV-only baseline; with
 --hardware also the RTL core's table (lirs.hwbench: clock cycles from the Verilator harness, frames per
 second at the Fmax of build/synth/summary.json)."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs board: the core on a ULX3S board, over the board's USB serial port (rtl/boards/ulx3s; protocol in
 lirs/board.py). Load the bitstream first: openFPGALoader -b ulx3s build/synth/ulx3s/ulx3s.bit.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`lirs calibrate`: REMC correction matrix from an image of a chessboard on the work plane."""
 
 import numpy as np

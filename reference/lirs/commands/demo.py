@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs demo: the sorting cell of section 5 on the bundled scene, measured by every engine; beside the
 table, one annotated image per engine (lirs.overlay)."""
 

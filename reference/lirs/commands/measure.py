@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs measure: rotation angle of every part in one or more images.
 
 An image that cannot be read or measured is reported on stderr and the others are measured; the exit

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`lirs pose-error`: the camera-pose error model (paper Fig. 12, Fig. 13) and a Table-1 REMC experiment."""
 
 import csv

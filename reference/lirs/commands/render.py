@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """`lirs render`: synthetic test images with exact ground truth."""
 
 import dataclasses

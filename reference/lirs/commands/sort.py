@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs sort: pick every part of a scene and turn it to a target pose (the paper's sorting cell)."""
 
 from .. import jsonio

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs sweep: the rotary-stage experiment of the paper (section 3.3) on rendered frames."""
 
 import csv

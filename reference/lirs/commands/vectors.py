@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """lirs vectors: write the golden vector suite for the C++ benches (format: lirs/fixed/vectors.py)."""
 
 from ..fixed.cases import suite

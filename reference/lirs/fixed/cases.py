@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Stimulus for the golden model, the vector files and the hardware benches: events in stream order.
 
 An event is ("write", REG, value), ("reset",) or ("beats", tdata, tuser, tlast) (see vectors.py).

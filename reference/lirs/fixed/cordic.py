@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """normalize, cordic_vector and cordic_rotate: the integer CORDIC of SPEC.md section 5.
 
 Integers only; >> is the arithmetic (floor) shift on every path, as in the hardware.

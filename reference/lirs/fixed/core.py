@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The whole core as one beat-level model: register file, streaming stage and post-frame stage.
 
     core = Core(Params())

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Generate the interface and the widths of the contract for Python, C++ and Verilog.
 
     python -m lirs.fixed.gen_layout [--check]
@@ -35,7 +36,7 @@ def load():
 
 
 def python_module(spec):
-    lines = [f'"""{HEADER}"""', "", f"VERSION = {spec['version']}", f"RECORD_WORDS = {spec['record_words']}", ""]
+    lines = ["# SPDX-License-Identifier: Apache-2.0", f'"""{HEADER}"""', "", f"VERSION = {spec['version']}", f"RECORD_WORDS = {spec['record_words']}", ""]
     lines.append("# flag name -> bit of the record's flags field")
     lines.append("FLAGS = {")
     lines += [f'    "{f["name"]}": {f["bit"]},  # {f["doc"]}' for f in spec["flag"]]
@@ -58,7 +59,7 @@ SYNTAX = {
 
 def header(spec, lang):
     comment, d, guard, offset, reset = SYNTAX[lang]
-    lines = [f"{comment} {HEADER}", f"{d}ifndef {guard}", f"{d}define {guard}", "",
+    lines = [f"{comment} SPDX-License-Identifier: Apache-2.0", f"{comment} {HEADER}", f"{d}ifndef {guard}", f"{d}define {guard}", "",
              f"{d}define LIRS_LAYOUT_VERSION {spec['version']}", f"{d}define LIRS_RECORD_WORDS {spec['record_words']}", ""]
     lines += [f"{d}define LIRS_FLAG_{f['name'].upper()} {f['bit']}  {comment} {f['doc']}" for f in spec["flag"]]
     lines.append("")
@@ -103,7 +104,7 @@ def expression(expr, lang):
 
 
 def widths_c():
-    lines = [f"// {WIDTHS_HEADER}", "// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES.",
+    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {WIDTHS_HEADER}", "// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES.",
              "#ifndef LIRS_WIDTHS_H", "#define LIRS_WIDTHS_H", ""]
     lines += [f'static_assert({lo} <= {n} && {n} <= {hi}, "{n} must lie in {lo}..{hi}");' for n, lo, hi in RANGES]
     lines += ["", "// contract constants (SPEC section 1)"]
@@ -114,7 +115,7 @@ def widths_c():
 
 
 def widths_verilog():
-    lines = [f"// {WIDTHS_HEADER}",
+    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {WIDTHS_HEADER}",
              "// Include inside a module with the parameters MAX_W, MAX_H and MAX_RUNS (their ranges are checked by",
              "// lirs_check_params): the contract constants and every width of SPEC section 2.",
              "/* verilator lint_off UNUSEDPARAM */",
@@ -127,7 +128,7 @@ def widths_verilog():
 
 
 def check_params_verilog():
-    lines = [f"// {WIDTHS_HEADER}", "`default_nettype none",
+    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {WIDTHS_HEADER}", "`default_nettype none",
              "// The parameter ranges of SPEC section 1, checked at elaboration: every module with these parameters",
              "// instantiates it. Tools with elaboration tasks stop on $error; older ones (Icarus 11) on the",
              "// missing module lirs_invalid_parameter.",

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Generated from reference/lirs/fixed/layout.toml by lirs.fixed.gen_layout; do not edit."""
 
 VERSION = 1

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Core parameters, contract constants and every derived integer width (SPEC.md, sections 1 and 2)."""
 
 from dataclasses import dataclass

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The post-frame stage (SPEC.md section 4): from the accumulators and the line table only.
 
 Stages, in the order the hardware runs them: central_moments, centroid, axis_angle, line_setup,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The streaming stage (SPEC.md section 3): frame_ctrl, binarize, moment_acc and line_table.
 
 `FrameCtrl` consumes AXI4-Stream video beats (tdata, tuser = start of frame, tlast = end of line) in

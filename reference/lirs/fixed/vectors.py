@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Golden vector files: what C++ benches (HLS C-simulation, the Verilator harness) replay without Python.
 
 A case is two files in one folder:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Compile rtl/post/post_frame.lst into the post-frame engine's ROM and register-file images.
 
     python -m lirs.program [--check] [--dump]

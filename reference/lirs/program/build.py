@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The post-frame program of the repository and the Verilog files generated from it."""
 
 from functools import lru_cache
@@ -28,12 +29,14 @@ def hex_vector(words, width):
 
 
 def prog_vh(prog):
+    """The program and the constants, as post_seq's parameters."""
     if len(prog.words) > PROG_DEPTH or len(prog.regs_init) > REGS_DEPTH:
         raise SystemExit(f"program of {len(prog.words)} words and {len(prog.regs_init)} limbs does not fit "
                          f"{PROG_DEPTH} and {REGS_DEPTH}")
     words = prog.words + [0] * (PROG_DEPTH - len(prog.words))
     regs = prog.regs_init + [0] * (REGS_DEPTH - len(prog.regs_init))
     return "\n".join([
+        "// SPDX-License-Identifier: Apache-2.0",
         f"// {HEADER}",
         f"// {len(prog.words)} instructions of {isa.WORD_W} bits, {len(prog.regs_init)} register-file limbs.",
         f"localparam POST_PROG_DEPTH = {PROG_DEPTH};",
@@ -44,20 +47,20 @@ def prog_vh(prog):
         ""])
 
 
-def ports_vh():
-    lines = [f"// {HEADER}", "// Port addresses of the post-frame engine (lirs/program/ports.py): limbs of 16 bits.",
-             "/* verilator lint_off UNUSEDPARAM */"]
+def ports_vh(prog):
+    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {HEADER}", "// The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the",
+             "// ports, and the register-file variables table_walk works on.", "/* verilator lint_off UNUSEDPARAM */"]
     for title, spaces in (("IN", ports.INPUTS), ("OUT", ports.OUTPUTS)):
         for space, fields in spaces.items():
             for name, (addr, limbs, width, _) in fields.items():
                 key = f"P{title}_{space.upper()}_{name.upper()}"
                 lines.append(f"localparam {key} = {addr}, {key}_LIMBS = {limbs};  // {width} bits")
-    lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS};", f"localparam PIN_WALK_BASE = {ports.WALK_OUT_BASE};",
-              f"localparam PIN_WALK_LIMBS = {ports.WALK_OUT_LIMBS};", f"localparam POUT_REC_HALVES = {ports.REC_HALVES};",
-              f"localparam POUT_WALK_BASE = {ports.WALK_IN_BASE};", f"localparam POUT_WALK_LIMBS = {ports.WALK_IN_LIMBS};",
-              "/* verilator lint_on UNUSEDPARAM */", ""]
+    lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS};", f"localparam POUT_REC_HALVES = {ports.REC_HALVES};"]
+    lines += [f"localparam V_{name.upper()} = {prog.symbols[name].addr}, V_{name.upper()}_LIMBS = "
+              f"{prog.symbols[name].limbs};" for name in ports.WALK_VARS]
+    lines += ["/* verilator lint_on UNUSEDPARAM */", ""]
     return "\n".join(lines)
 
 
 def outputs(prog):
-    return {POST / "post_frame_prog.vh": prog_vh(prog), POST / "post_ports.vh": ports_vh()}
+    return {POST / "post_frame_prog.vh": prog_vh(prog), POST / "post_ports.vh": ports_vh(prog)}

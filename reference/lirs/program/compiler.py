@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Compile a program listing (rtl/post/post_frame.lst) into instructions of the post-frame engine.
 
 The listing is a small subset of Python syntax, read with the `ast` module and never run as Python:
@@ -259,13 +260,11 @@ class Compiler:
                 vs = [spec_shift(v, k) for v in (a.lo, a.hi) for k in ks]
                 return Ty(min(vs), max(vs))
             if op in (ast.BitAnd, ast.BitOr):
-                if a.lo < 0 or b.lo < 0:
-                    if op is ast.BitAnd and b.lo >= 0:
-                        return Ty(0, b.hi)
-                    bits = max(a.bits, b.bits)
+                if op is ast.BitAnd and (a.lo >= 0 or b.lo >= 0):    # within the non-negative one
+                    return Ty(0, min(t.hi for t in (a, b) if t.lo >= 0))
+                if a.lo < 0 or b.lo < 0:                            # the wider one's signed width
+                    bits = max(Ty(min(t.lo, -1), t.hi).bits for t in (a, b))
                     return Ty(-(1 << (bits - 1)), (1 << (bits - 1)) - 1)
-                if op is ast.BitAnd:
-                    return Ty(0, min(a.hi, b.hi))
                 return Ty(0, (1 << max(a.bits, b.bits)) - 1)
         if isinstance(node, ast.Call):
             name = node.func.id

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The instruction set of the post-frame engine (rtl/post/post_seq.v) and its encoding.
 
 The engine keeps every value in a register file of 16-bit limbs (little-endian, two's complement for

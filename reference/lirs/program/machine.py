@@ -1,13 +1,14 @@
+# SPDX-License-Identifier: Apache-2.0
 """The post-frame engine as a Python machine: the compiled program, run instruction by instruction on a
-register file of 16-bit limbs, with the table_walk unit and the record buffer beside it.
+register file of 16-bit limbs, with the table_walk unit (on the same register file) and the record buffer.
 
     m = Machine(program)
     words = m.run_frame(frame_data, params)       # the frame's 34 record words
 
 The machine executes exactly what the RTL engine executes (the instruction semantics of lirs.program.isa)
 and checks, after every write, that each named variable holds a value inside its declared width: a value
-that does not fit stops the run with the variable's name. table_walk is modelled by its results (the
-sums of SPEC 4.5 for the line the program hands over); its RTL twin is tested against the same model.
+that does not fit stops the run with the variable's name. table_walk is modelled by what it leaves in
+the register file (walk_pass); the RTL leaves the same, limb for limb.
 """
 
 import numpy as np
@@ -37,26 +38,25 @@ def to_limbs(v, n):
     return [(v >> (16 * i)) & MASK for i in range(n)]
 
 
-def walk_pass(table, regs, with_overlap):
-    """table_walk's sums for one pass (SPEC 4.5): the line from the first run's row y0 on, with
-    q0, r0 = divmod(K_y0, D) and K_y+1 = K_y - (qc D + rc); overlap about (cx2, cy2) if asked."""
+def walk_pass(table, v, with_overlap):
+    """table_walk's pass (SPEC 4.5) on the variables v (walk_*, the sums): the DDA q, r = divmod(K_y, D)
+    starts at the first run's row and steps K_y+1 = K_y - (qc D + rc); every run adds its part on the side
+    P (F > 0) to NP, XP2 = twice the x sum, YP, and its pixel on the line (F = 0) to NZ, XZ, YZ; with the
+    overlap, the mirror count about (cx2, cy2) is added to overlap. q, r end at the last run's row."""
     y, a, b = (np.asarray(t, dtype=object) for t in table)
-    out = dict.fromkeys(("overlap", "NP", "XP2", "YP", "NQ", "XQ2", "YQ"), 0)
+    out = dict(v)
     if with_overlap:
-        out["overlap"] = mirror_overlap(table, regs["cx2"], regs["cy2"])
-    if len(y) == 0:
-        return out
-    d = regs["D"]
-    k = regs["q0"] * d + regs["r0"] - (y - y[0]) * (regs["qc"] * d + regs["rc"])
+        out["overlap"] += mirror_overlap(table, v["walk_cx2"], v["walk_cy2"])
+    d = v["walk_d"]
+    k = v["walk_q"] * d + v["walk_r"] - (y - y[0]) * (v["walk_qc"] * d + v["walk_rc"])
     q = k // d
     r = k - q * d
     p_hi = np.minimum(b, q - (r == 0))
-    q_lo = np.maximum(a, q + 1)
-    for side, lo, hi in (("P", a, p_hi), ("Q", q_lo, b)):
-        n = np.maximum(hi - lo + 1, 0)
-        out["N" + side] = int(n.sum())
-        out["X" + side + "2"] = int(((lo + hi) * n).sum())
-        out["Y" + side] = int((y * n).sum())
+    n = np.maximum(p_hi - a + 1, 0)
+    on = (r == 0) & (a <= q) & (q <= b)
+    out.update(NP=v["NP"] + int(n.sum()), XP2=v["XP2"] + int(((a + p_hi) * n).sum()), YP=v["YP"] + int((y * n).sum()),
+               NZ=v["NZ"] + int(on.sum()), XZ=v["XZ"] + int(q[on].sum()), YZ=v["YZ"] + int(y[on].sum()),
+               walk_q=int(q[-1]), walk_r=int(r[-1]))
     return out
 
 
@@ -91,6 +91,7 @@ class Machine:
 
     def reset(self):
         self.trace = None                    # a list: every register-file write (pc, address, limb)
+        self.step_hook = None                # called with the event before each table_walk pass
         self.desc, self.table = {}, ((), (), ())
         self.regs = list(self.prog.regs_init)
         self.pc, self.n_flag, self.z_flag, self.idx, self.stack = 0, 0, 0, 0, []
@@ -132,8 +133,6 @@ class Machine:
 
     def run(self, max_steps=2_000_000):
         """Run until the program sends its record; the record's words."""
-        self.walk_in = dict.fromkeys(ports.OUTPUTS["walk"], 0)
-        self.walk_out = dict.fromkeys(ports.INPUTS["walk"], 0)
         self.record = [0] * ports.REC_HALVES
         self.events = []
         self.pc, self.stack = 0, []
@@ -167,24 +166,18 @@ class Machine:
         return limbs
 
     def port_in(self, addr):
-        if addr in self.desc:
-            return self.desc[addr]
-        for name, (base, n, _, _) in ports.INPUTS["walk"].items():
-            if base <= addr < base + n:
-                return to_limbs(self.walk_out[name], n)[addr - base]
-        raise MachineError(f"IN from unmapped port {addr}")
+        if addr not in self.desc:
+            raise MachineError(f"IN from unmapped port {addr}")
+        return self.desc[addr]
 
     def port_out(self, addr, limb):
-        if ports.REC_BASE <= addr < ports.REC_BASE + ports.REC_HALVES:
-            self.record[addr - ports.REC_BASE] = limb
-            return
-        for name, (base, n, _, signed) in ports.OUTPUTS["walk"].items():
-            if base <= addr < base + n:
-                cur = to_limbs(self.walk_in[name], n)
-                cur[addr - base] = limb
-                self.walk_in[name] = to_int(cur, signed)
-                return
-        raise MachineError(f"OUT to unmapped port {addr}")
+        if not ports.REC_BASE <= addr < ports.REC_BASE + ports.REC_HALVES:
+            raise MachineError(f"OUT to unmapped port {addr}")
+        self.record[addr - ports.REC_BASE] = limb
+
+    def set_variable(self, name, value):
+        loc = self.prog.symbols[name]
+        self.write(loc.addr, loc.limbs, value)
 
     def step(self, ins):
         op, nxt = ins.op, self.pc + 1
@@ -227,6 +220,10 @@ class Machine:
             ev = isa.EVENTS[ins.a]
             self.events.append(ev)
             if ev in ("walk_overlap", "walk_split"):
-                self.walk_out = walk_pass(self.table, self.walk_in, ev == "walk_overlap")
+                if self.step_hook:
+                    self.step_hook(ev)
+                v = {name: self.variable(name) for name in ports.WALK_VARS}
+                for name, value in walk_pass(self.table, v, ev == "walk_overlap").items():
+                    self.set_variable(name, value)
         self.pc = nxt
 

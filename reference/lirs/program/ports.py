@@ -1,14 +1,15 @@
+# SPDX-License-Identifier: Apache-2.0
 """The ports of the post-frame engine: what IN reads and OUT writes, limb by limb.
 
-Input ports: the frame descriptor the streaming stage hands over (desc.*) and the results of a
-table_walk pass (walk.*). Output ports: the record buffer (rec.*, one address per 16-bit half-word of
-the record, SPEC 6.2) and the parameters of a table_walk pass (walk.*). Every field has the width it has
-at the largest parameter set; smaller cores pad with zeros. rtl/post/post_ports.vh is generated from
-these tables (python -m lirs.program).
+Input ports: the frame descriptor the streaming stage hands over (desc.*). Output ports: the record
+buffer (rec.*, one address per 16-bit half-word of the record, SPEC 6.2). Every field has the width it
+has at the largest parameter set; smaller cores pad with zeros. table_walk reads and writes its
+variables in the register file itself (WALK_VARS). rtl/post/post_ports.vh is generated from these tables
+(python -m lirs.program).
 """
 
 from ..fixed.layout import FIELDS, RECORD_WORDS
-from ..fixed.params import LARGEST, LINE_W, Params
+from ..fixed.params import LARGEST, Params
 
 P = Params(**LARGEST)
 
@@ -21,16 +22,11 @@ DESC = [
     *[(f"m{p}{q}", P.MW(p, q), 0) for p, q in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2), (3, 0), (2, 1),
                                                (1, 2), (0, 3))],
 ]
-# sums of one pass: overlap, and per side (P: F > 0, Q: F < 0) the count, twice the x sum, the y sum
-WALK_OUT = [("overlap", P.NW, 0), ("NP", P.NW, 0), ("XP2", P.MW(1, 0) + 1, 0), ("YP", P.MW(0, 1), 0),
-            ("NQ", P.NW, 0), ("XQ2", P.MW(1, 0) + 1, 0), ("YQ", P.MW(0, 1), 0)]
-# a pass's line from the first run's row y0 on: q0, r0 = divmod(K_y0, D), and the row step
-# K_y+1 = K_y - (qc D + rc); the mirror centre (cx2, cy2) of the overlap
-WALK_IN = [("D", P.D_W, 0), ("rc", P.D_W, 0), ("qc", LINE_W + 1, 1), ("q0", P.Q_W, 1), ("r0", P.D_W, 0),
-           ("cx2", P.XW + 1, 0), ("cy2", P.YW + 1, 0)]
+# the listing's variables table_walk uses, in the register file (post_frame_prog.vh gives their addresses)
+WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
+             "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
 
-DESC_BASE, WALK_OUT_BASE = 0, 64
-REC_BASE, WALK_IN_BASE = 0, 128
+DESC_BASE, REC_BASE = 0, 0
 
 
 def limbs(width):
@@ -55,10 +51,7 @@ def record_space():
     return out
 
 
-INPUTS = {"desc": space(DESC, DESC_BASE), "walk": space(WALK_OUT, WALK_OUT_BASE)}
-OUTPUTS = {"rec": record_space(), "walk": space(WALK_IN, WALK_IN_BASE)}
+INPUTS = {"desc": space(DESC, DESC_BASE)}
+OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
-WALK_OUT_LIMBS = sum(limbs(w) for _, w, _ in WALK_OUT)
-WALK_IN_LIMBS = sum(limbs(w) for _, w, _ in WALK_IN)
 REC_HALVES = 2 * RECORD_WORDS
-assert DESC_BASE + DESC_LIMBS <= WALK_OUT_BASE and REC_BASE + REC_HALVES <= WALK_IN_BASE

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Random listings for testing the compiler, the machine and the RTL engine against Python's integers.
 
 random_listing(rng) returns (listing, expected): a program whose main computes a chain of random

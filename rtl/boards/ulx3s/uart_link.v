@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // Byte protocol between a UART and lirs_core (8N1, DIV clocks per bit; reference/lirs/board.py is the
 // host side). Host to board, multi-byte values little-endian:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // UART receiver, 8 data bits, no parity, one stop bit; DIV clocks per bit. A byte whose stop bit is
 // low is dropped and reported by a one-cycle `ferr`.

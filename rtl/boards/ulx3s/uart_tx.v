@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // UART transmitter, 8 data bits, no parity, one stop bit; DIV clocks per bit. A byte is taken when
 // valid && ready.

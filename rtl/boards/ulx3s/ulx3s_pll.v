@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // ECP5 PLL: clkout = 25 MHz x CLK_MULT from the ULX3S 25 MHz oscillator, VCO near 600 MHz (400..800
 // allowed). The dividers and analog settings are those yowasp-ecppll gives for the same frequency.

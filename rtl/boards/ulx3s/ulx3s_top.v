@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // ULX3S (LFE5U-25F) board top: lirs_core behind the FTDI UART (protocol in uart_link.v). The core runs
 // at 25 MHz x CLK_MULT from the PLL; FIRE1 (btn[1]) resets. LEDs: 0 heartbeat, 1 running (PLL locked,

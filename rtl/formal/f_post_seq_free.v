@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: Apache-2.0
+`default_nettype none
+// A free post_seq for rtl/formal/post_frame.sby: the program's writes, reads and walks' timing are any
+// values, and only its event order is kept (post_frame.lst main, per frame: take_frame,
+// free_descriptor, any walks, release_table, send_record; each event holds until ev_ready). This
+// module replaces rtl/post/post_seq.v in that check, so the check covers every program with that order.
+module post_seq #(
+    parameter PROG_DEPTH = 512,
+    parameter REGS_DEPTH = 1024,
+    parameter PW         = 49,
+    parameter [PROG_DEPTH*PW-1:0] PROG = 0,
+    parameter [REGS_DEPTH*16-1:0] REGS = 0
+) (
+    input  wire        clk,
+    input  wire        rst,
+    output wire [9:0]  in_addr,
+    input  wire [15:0] in_data,
+    output reg         out_we,
+    output reg  [9:0]  out_addr,
+    output reg  [15:0] out_data,
+    output wire        ev_valid,
+    output wire [2:0]  ev_code,
+    input  wire        ev_ready,
+    input  wire        ext_en,
+    input  wire [9:0]  ext_ra, ext_rb,
+    output wire [15:0] ext_da, ext_db,
+    input  wire        ext_we,
+    input  wire [9:0]  ext_wa,
+    input  wire [15:0] ext_wd
+);
+    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_WALK_OV = 3'd2, E_WALK = 3'd3, E_RELEASE = 3'd4,
+                     E_SEND = 3'd5;
+    (* anyseq *) reg [9:0]  f_in_addr;
+    (* anyseq *) reg        f_we;
+    (* anyseq *) reg [9:0]  f_addr;
+    (* anyseq *) reg [15:0] f_data, f_da, f_db;
+    (* anyseq *) reg        f_valid;
+    (* anyseq *) reg [2:0]  f_code;
+    assign in_addr  = f_in_addr;
+    assign ev_valid = f_valid;
+    assign ev_code  = f_code;
+    assign ext_da   = f_da;
+    assign ext_db   = f_db;
+    always @(posedge clk) {out_we, out_addr, out_data} <= {f_we, f_addr, f_data};
+
+    reg f_past = 1'b0;
+    always @(posedge clk) f_past <= 1'b1;
+    reg [1:0] f_phase;                        // 0 take, 1 free, 2 walks or release, 3 send
+    wire      done = ev_valid && ev_ready;
+    always @(posedge clk)
+        if (rst) f_phase <= 2'd0;
+        else if (done)
+            case (ev_code)
+                E_TAKE:    f_phase <= 2'd1;
+                E_FREE:    f_phase <= 2'd2;
+                E_RELEASE: f_phase <= 2'd3;
+                E_SEND:    f_phase <= 2'd0;
+                default:   f_phase <= f_phase;
+            endcase
+    always @(*) if (ev_valid)
+        case (f_phase)
+            2'd0: assume(ev_code == E_TAKE);
+            2'd1: assume(ev_code == E_FREE);
+            2'd2: assume(ev_code == E_WALK_OV || ev_code == E_WALK || ev_code == E_RELEASE);
+            default: assume(ev_code == E_SEND);
+        endcase
+    always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(ev_valid && !ev_ready))
+        assume(ev_valid && $stable(ev_code));
+    wire unused = &{1'b0, in_data, ext_en, ext_ra, ext_rb, ext_we, ext_wa, ext_wd};
+endmodule
+`default_nettype wire

@@ -62,8 +62,9 @@ TARGETS = {
     "ecp5-25k": Target("ecp5", ECP5_25K, "lirs_core", 150),
     "ecp5-25k-8": Target("ecp5", ECP5_25K_8, "lirs_core", 150),
     "ice40-hx8k": Target("ice40", ["--hx8k", "--package", "ct256"], "lirs_synth_top", 50, extra=[THIN_TOP]),
-    "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 24, extra=[THIN_TOP],
-                         synth_opts=" -dsp"),
+    # VGA-sized: 640x480, 1024 runs, at VGA's pixel clock
+    "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 25, extra=[THIN_TOP],
+                         params=dict(MAX_W=640, MAX_H=480, MAX_RUNS=1024, N_LINES=2), synth_opts=" -dsp"),
     # the two stages alone (ports out of context): their own paths, without the line-table read between them
     "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150),
     "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_frame", 150),

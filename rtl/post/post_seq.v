@@ -80,6 +80,7 @@ module post_seq #(
         at = base + {{4{off[5]}}, off};
     endfunction
     reg  [2:0]        pairs;                           // MUL: products left in the column after this one
+    reg               more;                            // pairs != 0
     reg               col;                             // MUL: the column's correction-and-write slot
     reg               pre;                             // SHIFT: the sign-and-count slot
     reg  [3:0]        sr;                              // SHIFT: r = s mod 16
@@ -110,6 +111,7 @@ module post_seq #(
     // the correction addresses of column k, base_a + k - nb and f_b + k - na, and of column k + 1 (the
     // last column's own reads), counted along the columns
     reg  [9:0]        f_am, f_am1, cor_a, cn_a, cor_b, cn_b;
+    reg  [9:0]        f_aq, sh_a;                      // SHIFT: the first A address, base_a + q
     // the slot issued this cycle
     wire       issuing   = (state == S_ISSUE);
     wire       last_slot = (op == O_MUL) ? (col && j == {1'b0, nm1}) :
@@ -169,8 +171,13 @@ module post_seq #(
         a4 <= s_in ? in_data : a3;
         b4 <= b3;
     end
-    reg  signed [5:0] cq;                              // SHIFT: q of a count read from the register file
-    always @(posedge clk) cq <= q_of($signed(b3[15:4]));
+    reg  signed [5:0] cq, cq1;                         // SHIFT: q of a count read from the register file,
+    reg  [9:0]        cq_a;                            // and a cycle later with its first A address
+    always @(posedge clk) begin
+        cq   <= q_of($signed(b3[15:4]));
+        cq1  <= cq;
+        cq_a <= at(base_a, cq);
+    end
 
     // cycle 4: the operands (a limb, 0, or the sign seen so far)
     reg         sign_a, sign_b;
@@ -306,6 +313,7 @@ module post_seq #(
                 end
                 S_PRE: begin                                 // the addresses without the index
                     a_first <= (c_shift || c_blen) ? f_an : f_a;
+                    f_aq    <= at(f_a, q_of($signed({{2{f_b[9]}}, f_b}) >>> 4));
                     f_am    <= f_a + {7'h7f, ~nbm1};
                     f_am1   <= f_a - {7'd0, nbm1};
                     cor_b   <= f_b + {7'h7f, ~nam1};
@@ -319,6 +327,7 @@ module post_seq #(
                     col   <= 1'b0;
                     pre   <= (op == O_SHIFT);
                     pairs <= 3'd0;                     // MUL column 0: the one product a_0 b_0
+                    more  <= 1'b0;
                     m_lo  <= 4'd0;
                     m_cnt <= 5'sd0;
                     m_obs <= 6'sd0;
@@ -335,6 +344,7 @@ module post_seq #(
                     sr    <= f_b[3:0];
                     base_a <= f_a + (f_xa ? idx : 10'd0);   // after the last instruction's IDX
                     cor_a  <= f_am + (f_xa ? idx : 10'd0);
+                    sh_a   <= f_aq + (f_xa ? idx : 10'd0);
                     cn_a   <= f_am1 + (f_xa ? idx : 10'd0);
                     if (busy_n == 4'd0 || (busy_n == 4'd1 && op != O_BR))     // BR: the flags too
                         case (op)
@@ -354,8 +364,9 @@ module post_seq #(
                 end
                 S_ISSUE: begin
                     case (op)
-                        O_MUL: if (!col && pairs != 3'd0) begin      // the column's next product
+                        O_MUL: if (!col && more) begin               // the column's next product
                             pairs <= pairs - 3'd1;
+                            more  <= (pairs != 3'd1);
                             {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
                             {ob, ab} <= {ob - 6'sd1, ab - 10'd1};
                         end else if (!col) begin                     // its corrections and limb k
@@ -374,6 +385,7 @@ module post_seq #(
                             inc_hi <= (k_a < -6'sd2);
                             inc_lo <= (k_b >= -6'sd2);
                             pairs <= nx_cnt[2:0];
+                            more  <= (nx_cnt[2:0] != 3'd0);
                             col   <= nx_cnt[4];                      // no products (the last column)
                             oa    <= nx_cnt[4] ? k_b1 : $signed({2'b00, nx_lo});
                             ob    <= nx_cnt[4] ? k_a1 : nx_obs;
@@ -385,9 +397,9 @@ module post_seq #(
                         O_SHIFT: if (pre) begin
                             pre <= 1'b0;
                             oa  <= q_of($signed({{2{f_b[9]}}, f_b}) >>> 4);
-                            aa  <= at(base_a, q_of($signed({{2{f_b[9]}}, f_b}) >>> 4));
-                            if (f_rs) begin                          // the count: cq, four cycles on
-                                wait_n <= 4'd3;
+                            aa  <= sh_a;
+                            if (f_rs) begin                          // the count: cq_a, five cycles on
+                                wait_n <= 4'd4;
                                 state  <= S_COUNT;
                             end
                         end else begin
@@ -411,8 +423,8 @@ module post_seq #(
                 end
                 S_COUNT: if (wait_n != 4'd0) wait_n <= wait_n - 4'd1;
                 else begin
-                    oa    <= cq;
-                    aa    <= at(base_a, cq);
+                    oa    <= cq1;
+                    aa    <= cq_a;
                     sr    <= b3[3:0];
                     state <= S_ISSUE;
                 end

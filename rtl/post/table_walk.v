@@ -170,13 +170,14 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
     reg         ov;
     reg  [RW-1:0] pa;                              // next A run
     reg  [RW:0]   pb;                              // next B run + 1 (0: none left)
+    reg  [RW-1:0] pbm;                             // pb - 1: the next B run's address
     reg         rd_b;                              // the read in flight is side B's
     reg         a_end, b_left;                     // pa = n_runs, pb != 0 (registered: no compare in
     always @(posedge clk) begin                    // front of the walk's decisions)
         a_end  <= (pa == n_runs);
         b_left <= (pb != {(RW + 1){1'b0}});
     end
-    assign rd_addr = rd_b ? pb[RW-1:0] - 1'b1 : pa;
+    assign rd_addr = rd_b ? pbm : pa;
     reg  [YW-1:0] ay, dy;                          // the A run's row, the DDA's row
     reg  [XW-1:0] axa, axb;
     reg           b_v;                             // side B holds a run, mirrored:
@@ -248,6 +249,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
                 ov     <= with_overlap;
                 pa     <= {RW{1'b0}};
                 pb     <= {1'b0, n_runs};
+                pbm    <= n_runs - 1'b1;
                 b_v    <= 1'b0;
                 cmp_n  <= 2'd0;
                 d_init <= 1'b0;
@@ -388,6 +390,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
                 bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_data[0 +: XW]});
                 b_v <= 1'b1;
                 pb  <= pb - 1'b1;
+                pbm <= pbm - 1'b1;
                 st  <= W_MERGE;
             end
             default: if (quiet) begin                                  // W_FINISH: the writes are done

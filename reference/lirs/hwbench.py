@@ -80,7 +80,7 @@ def rows(summary_path=SUMMARY):
     row(f"{BACK_TO_BACK} back-to-back frames: input cycles per frame", int(per_frame) if per_frame.is_integer()
         else round(per_frame, 1), "cycles", cmd)
 
-    # the throughput's worst case at the smallest frame the goal names: a full table of runs, and a part
+    # the throughput's worst case at 640x480: a full table of runs, and a part
     # that every candidate line cuts into equal halves, so that both table passes run
     img = worst_case_frame(Params())
     beats = frame_events(img, regs)
@@ -97,8 +97,7 @@ def rows(summary_path=SUMMARY):
     cmd, s, recs = harness("latency", events)
     for f, lat in recs:
         h = f["ymax"] - f["ymin"] + 1
-        row(f"post-frame latency, part of {h} rows, {f['n_runs']} runs (bound 2 x {h} + 500 = {2 * h + 500})",
-            lat, "cycles", cmd)
+        row(f"post-frame latency, part of {h} rows, {f['n_runs']} runs", lat, "cycles", cmd)
 
     fmax = synth_fmax(summary_path)
     for target, mhz, cmd in fmax:

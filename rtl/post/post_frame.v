@@ -134,7 +134,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
 
     // ---------------------------------------------------------------- events
     wire walk_done, send_ok;
-    reg  walk_go, walk_started, ev_ok;
+    reg  walk_go, walk_started, ev_ok, taken;
     assign ev_ready = ev_ok;                           // registered: nothing reaches the engine's sequencer
     wire ev_done = ev_valid && ev_ok;
     assign walking = walk_started;
@@ -147,7 +147,8 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         if (rst || ev_done) walk_started <= 1'b0;
         else if (walk_go) walk_started <= 1'b1;
         desc_ready <= ev_done && ev_code == E_FREE && !rst;
-        if (ev_done && ev_code == E_TAKE) dq <= dflat;
+        taken <= ev_done && ev_code == E_TAKE;         // a register drives the copy's wide enable
+        if (taken) dq <= dflat;                        // (the descriptor holds until freed)
         rd_release <= ev_done && ev_code == E_RELEASE && !rst;
     end
 

@@ -5,11 +5,10 @@
 //
 // Multiplier-free: every term x^p y^q of the current pixel comes from finite differences, stepped
 // in x from pixel to pixel (accepted pixels of a line are x = 0, 1, 2, ...) and in y from line to
-// line, and each part pixel adds its terms to the accumulators of its frame's bank. This equals the
-// row-sum form of SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain
-// of at most MW(p,q) bits, and makes a frame's moments final two cycles after its last pixel, so
-// a line end or a frame end costs nothing. The accumulators restart at each SOF; each bank keeps a
-// snapshot of its frame's.
+// line, and each part pixel adds its terms to the accumulators. This equals the row-sum form of
+// SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain of at most MW(p,q)
+// bits, and makes a frame's moments final three cycles after its last pixel, so a line end or a frame
+// end costs nothing. The accumulators restart at each SOF; each bank keeps a snapshot of its frame's.
 module moment_acc #(
     parameter MAX_W = 2048,
     parameter MAX_H = 2048

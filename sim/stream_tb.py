@@ -3,7 +3,8 @@
 
 Everything expected comes from the golden model (lirs.fixed.stream.FrameCtrl / FrameData); this module
 only makes stimulus, drives ports and turns FrameData into the values the hardware must hand over.
-Each test seeds its own generator and logs the seed: LIRS_SEED=<seed> replays it.
+Each test of every bench in sim/ seeds its generator with seed() and logs it: LIRS_SEED=<seed> replays it.
+Every wait for the DUT is bounded by a number of cycles derived from the parameters (a hang fails).
 """
 
 import os
@@ -13,6 +14,7 @@ from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, RisingEdge
 
 import simlib
+from lirs.fixed.cases import random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
@@ -33,17 +35,45 @@ def scale():
     return 1 if simlib.level() == "quick" else 8
 
 
-TIMEOUT_MS = 5 * scale()             # simulated time per test; a hang fails instead of blocking
+CLK_NS = 10
+IDLE_RUN = 64                        # random idle cycles in a row (idle <= 0.4): P(64 of them) < 1e-25
+
+
+def seed(dut, name):
+    """The test's seed: LIRS_SEED if set, else fresh entropy; logged so that the run can be replayed."""
+    value = int(os.environ.get("LIRS_SEED") or np.random.SeedSequence().entropy % (1 << 32))
+    dut._log.info(f"{name}: seed {value} (replay with LIRS_SEED={value})")
+    return value
 
 
 def make_rng(dut, name):
-    seed = int(os.environ.get("LIRS_SEED") or np.random.SeedSequence().entropy % (1 << 32))
-    dut._log.info(f"{name}: seed {seed} (replay with LIRS_SEED={seed})")
-    return np.random.default_rng(seed)
+    return np.random.default_rng(seed(dut, name))
+
+
+def accept_wait(ready):
+    """Cycles PostSide may leave a descriptor waiting at desc_ready probability `ready`:
+    P(no accept in 40 / ready cycles) < e^-40."""
+    return int(40 / ready) + 1
+
+
+def bank_wait(p, ready, hold):
+    """Cycles a SOF may wait for a bank while PostSide holds both: the older frame's descriptor comes
+    four cycles after its close, is accepted (accept_wait), its n_runs <= MAX_RUNS runs are read (two
+    cycles of read latency), it is held (hold) and released. Twice that, as margin."""
+    return 2 * (4 + accept_wait(ready) + p.MAX_RUNS + 2 + hold + 2)
+
+
+async def wait_for(dut, cond, limit, what):
+    """Wait until cond() holds, checked every clock; fail after limit cycles."""
+    for _ in range(limit):
+        if cond():
+            return
+        await RisingEdge(dut.clk)
+    assert cond(), f"{what}: not within {limit} cycles"
 
 
 async def start_clock(dut, reset_cycles=3):
-    Clock(dut.clk, 10, unit="ns").start()
+    Clock(dut.clk, CLK_NS, unit="ns").start()
     await reset(dut, reset_cycles)
 
 
@@ -106,6 +136,57 @@ def frame_beats(lines, cut=False):
 def junk(rng, n):
     """Beats without SOF (dropped outside a frame)."""
     return (rng.integers(0, 256, n).astype(np.uint8), np.zeros(n, bool), rng.random(n) < 0.2)
+
+
+def placed_part(rng, h, w, ph, pw, corner):
+    """An h x w mask holding one part of at most ph x pw (cases.random_part, or noise if that is thin),
+    cut to its bounding box and put into the far corner (touching x = w - 1 and y = h - 1) or at a
+    random offset in the far half of the frame."""
+    part = random_part(rng, pw, ph) if min(ph, pw) >= 4 else rng.random((ph, pw)) < 0.5
+    ys, xs = np.nonzero(part)
+    part = part[ys.min():ys.max() + 1, xs.min():xs.max() + 1] if len(ys) else np.ones((1, 1), bool)
+    bh, bw = part.shape
+    if corner:
+        oy, ox = h - bh, w - bw
+    else:
+        oy, ox = (int(rng.integers((n - b) // 2, n - b + 1)) for n, b in ((h, bh), (w, bw)))
+    mask = np.zeros((h, w), bool)
+    mask[oy:oy + bh, ox:ox + bw] = part
+    return mask
+
+
+def edge_masks(rng, p, budget=8192):
+    """Part masks of frames at the parameters' limits, about `budget` pixels at most: the widest frame
+    (MAX_W x MAX_H, or MAX_W wide with as many lines as the budget allows) with its part in the far
+    corner and again at a far offset, and the tallest (MAX_H lines, as narrow as the budget needs)
+    with its part in the far corner."""
+    wide = (min(p.MAX_H, max(1, budget // p.MAX_W)), p.MAX_W)
+    tall = (p.MAX_H, min(p.MAX_W, max(1, budget // p.MAX_H)))
+    out = []
+    for (h, w), corner in ((wide, True), (wide, False), (tall, True)):
+        ph, pw = (int(rng.integers(max(1, n // 4), max(1, n // 2) + 1)) for n in (h, w))
+        out.append(placed_part(rng, h, w, ph, pw, corner))
+    return out
+
+
+def edge_segments(rng, p):
+    """play segments of edge_masks' frames under random registers (THRESHOLD >= 1: at 0 every pixel
+    would be part)."""
+    segs = []
+    for mask in edge_masks(rng, p):
+        regs = random_regs(rng, mask.shape[0])
+        regs["THRESHOLD"] = max(1, regs["THRESHOLD"])
+        pic = grey(rng, mask ^ bool(regs["CTRL"]), regs["THRESHOLD"])
+        segs += [("regs", regs), ("beats",) + frame_beats(list(pic))]
+    return segs
+
+
+def check_edge_frames(frames, p):
+    """The first three frames are edge_masks' (parts in the far corner and far from the origin): each
+    reached the largest coordinates its size allows."""
+    wide, _, tall = frames[:3]
+    assert (wide["width"], wide["xmax"], wide["ymax"]) == (p.MAX_W, p.MAX_W - 1, wide["height"] - 1), wide
+    assert (tall["height"], tall["ymax"], tall["xmax"]) == (p.MAX_H, p.MAX_H - 1, tall["width"] - 1), tall
 
 
 def random_regs(rng, frame_h):
@@ -275,10 +356,11 @@ async def play(dut, segs, video, model, settle):
 class Video:
     """Drives s_axis_video beats with random idle cycles (handshake sampled at the rising edge, as
     cocotbext-axi does; its AxiStreamSource cannot send a line without tlast, which cut lines need).
-    Counts SOF stalls and flags any stall of a beat that is not a SOF."""
+    Counts SOF stalls and flags any stall of a beat that is not a SOF; fails when a beat waits longer
+    than limit cycles."""
 
-    def __init__(self, dut, rng, idle=0.0):
-        self.clk, self.rng, self.idle = dut.clk, rng, idle
+    def __init__(self, dut, rng, idle, limit):
+        self.clk, self.rng, self.idle, self.limit = dut.clk, rng, idle, limit
         self.tdata, self.tvalid, self.tuser, self.tlast, self.tready = (
             getattr(dut, "s_axis_video_" + n) for n in ("tdata", "tvalid", "tuser", "tlast", "tready"))
         self.tvalid.value = 0
@@ -292,11 +374,14 @@ class Video:
                 await RisingEdge(self.clk)
             self.tdata.value, self.tuser.value, self.tlast.value, self.tvalid.value = d, u, t, 1
             await RisingEdge(self.clk)
+            waited = 0
             while not self.tready.value:
                 if u:
                     self.sof_stalls += 1
                 else:
                     self.bad_stalls += 1
+                waited += 1
+                assert waited <= self.limit, f"a beat (SOF {u}) waited {self.limit} cycles for tready"
                 await RisingEdge(self.clk)
         self.tvalid.value = 0
 
@@ -402,9 +487,11 @@ def event_frames(rng, p, n):
 
 def corner_frame(rng, p):
     """MAX_H lines, the first and the last MAX_W pixels long, the others one pixel: the largest
-    coordinates at a few thousand beats."""
+    coordinates at a few thousand beats (the last pixel is part, so they are reached)."""
     lens = [p.MAX_W] + [1] * (p.MAX_H - 2) + [p.MAX_W]
-    return [rng.random(n) < 0.5 for n in lens], "eol"
+    lines = [rng.random(n) < 0.5 for n in lens]
+    lines[-1][-1] = True
+    return lines, "eol"
 
 
 def frame_events(p, frames):
@@ -436,10 +523,13 @@ def frame_events(p, frames):
 class Events:
     """Drives frame_ctrl's event outputs into moment_acc / line_table, one event per cycle or an idle
     cycle (probability idle). A SOF waits until can_open(bank); with alloc, the allocation pulse goes
-    out in the cycle before the SOF event, as frame_ctrl's. Inputs change on the falling edge."""
+    out in the cycle before the SOF event, as frame_ctrl's. Inputs change on the falling edge.
+    run() fails after limit + IDLE_RUN cycles in a row without an event (a SOF waiting for its bank,
+    or the end condition not coming)."""
 
-    def __init__(self, dut, rng, idle=0.0, can_open=None, alloc=False):
+    def __init__(self, dut, rng, limit, idle=0.0, can_open=None, alloc=False):
         self.dut, self.rng, self.idle, self.alloc = dut, rng, idle, alloc
+        self.limit = limit + IDLE_RUN
         self.can_open = can_open or (lambda bank: True)
         self.sigs = {n: getattr(dut, "ev_" + n) for n in EV_NAMES if hasattr(dut, "ev_" + n)}
         self.cycle = 0
@@ -453,13 +543,16 @@ class Events:
     async def run(self, evs, until=lambda: True):
         """Drive evs, then idle cycles until until() holds."""
         i, ready = 0, False          # ready: the SOF evs[i] may go out (its bank is allocated)
+        waited = 0                   # cycles since the last event went out
         while i < len(evs) or not until():
+            assert waited <= self.limit, f"no progress in {self.limit} cycles, at event {i} of {len(evs)}"
             await FallingEdge(self.dut.clk)
             ev = evs[i] if i < len(evs) else None
             if ev and ev["sof"] and not self.alloc:
                 ready = self.can_open(ev["bank"])
             show = bool(ev) and (ready or not ev["sof"]) and not (self.idle and self.rng.random() < self.idle)
             self.drive(ev if show else None)
+            waited = 0 if show else waited + 1
             if show:
                 i, ready = i + 1, False
             if self.alloc:

@@ -111,21 +111,35 @@ def check(frames, want):
             xs[y] = x
 
 
-async def run_scenario(dut, rng, plan, idle=0.3, hold=6, small=(40, 24)):
+def bank_wait(hold):
+    """Cycles a SOF may wait for a bank: the older frame's close event two cycles after its last beat,
+    its slot read the cycle after, the bank freed hold cycles later, next_free the cycle after. Twice
+    that, as margin."""
+    return 2 * (2 + 1 + hold + 1 + 2)
+
+
+async def settled(dut, side, model, hold):
+    """Every frame closed so far handed over (at most one per bank is still to go)."""
+    await tb.wait_for(dut, lambda: len(side.done) >= len(model.frames) and side.idle(), 2 * bank_wait(hold),
+                      f"{len(model.frames)} frames")
+
+
+async def run_scenario(dut, rng, plan, idle=0.3, hold=6, small=(40, 24), segs=()):
+    """segs (play segments) first, then a video_scenario of plan."""
     p = tb.params()
     model = tb.Model(p)
     side = Side(dut, rng, hold)
     task = cocotb.start_soon(side.run())
-    video = tb.Video(dut, rng, idle)
+    video = tb.Video(dut, rng, idle, bank_wait(hold))
 
     async def settle():
-        while len(side.done) < len(model.frames) or not side.idle():
-            await RisingEdge(dut.clk)
+        await settled(dut, side, model, hold)
         side.reset()
 
-    await tb.play(dut, tb.video_scenario(rng, p, plan, small), video, model, settle)
+    await tb.play(dut, list(segs) + tb.video_scenario(rng, p, plan, small), video, model, settle)
     await settle()
     task.cancel()
+    assert model.frames, "no frame closed"
     check(side.done, model.frames)
     assert video.bad_stalls == 0, "a beat other than a SOF was stalled"
     dut._log.info(f"{len(model.frames)} frames, {video.sof_stalls} SOF stall cycles")
@@ -144,14 +158,14 @@ def seen_flags(model):
     return {name for name in FLAGS if any(w["flags"] >> FLAGS[name] & 1 for w in model.frames)}
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def random_streams(dut):
     rng = tb.make_rng(dut, "random_streams")
     await start(dut)
     await run_scenario(dut, rng, tb.fault_plan(rng, 60 * tb.scale()))
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def every_fault(dut):
     """Each fault several times; every stream flag must come up."""
     rng = tb.make_rng(dut, "every_fault")
@@ -162,7 +176,7 @@ async def every_fault(dut):
     assert set(STREAM_FLAGS) <= seen_flags(model), seen_flags(model)
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def back_to_back_tiny(dut):
     """1x1, 1xN and Nx1 frames without idle cycles; the allocator frees banks at once."""
     rng = tb.make_rng(dut, "back_to_back_tiny")
@@ -170,7 +184,7 @@ async def back_to_back_tiny(dut):
     await run_scenario(dut, rng, [None] * 150 * tb.scale(), idle=0.0, hold=0, small=(3, 3))
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def sof_waits_for_bank(dut):
     """Banks held long: SOF beats wait, nothing else does, nothing is lost or repeated."""
     rng = tb.make_rng(dut, "sof_waits_for_bank")
@@ -179,7 +193,17 @@ async def sof_waits_for_bank(dut):
     assert video.sof_stalls > 0
 
 
-@cocotb.test(skip=simlib.level() != "full", timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
+async def frames_at_the_limits(dut):
+    """The widest and the tallest frames the parameters allow (stream_tb.edge_segments)."""
+    rng = tb.make_rng(dut, "frames_at_the_limits")
+    p = tb.params()
+    await start(dut)
+    model, _ = await run_scenario(dut, rng, [None] * 4, segs=tb.edge_segments(rng, p))
+    tb.check_edge_frames(model.frames, p)
+
+
+@cocotb.test(skip=simlib.level() != "full")
 async def saturated_lengths(dut):
     """Lines of 65535 beats and more: lengths saturate at 65535, so 65536 and 65535 beats are equal."""
     rng = tb.make_rng(dut, "saturated_lengths")
@@ -188,7 +212,7 @@ async def saturated_lengths(dut):
     tb.drive_regs(dut, model.ctrl.regs)
     side = Side(dut, rng, 0)
     task = cocotb.start_soon(side.run())
-    video = tb.Video(dut, rng)
+    video = tb.Video(dut, rng, 0.0, bank_wait(0))
     for lens in ([65536, 65535], [65535, 65534]):
         data, user, last = tb.frame_beats([rng.integers(0, 256, n, dtype=np.uint8) for n in lens])
         await video.send(data, user, last)
@@ -196,8 +220,7 @@ async def saturated_lengths(dut):
     end = (np.zeros(1, np.uint8), np.ones(1, bool), np.zeros(1, bool))
     await video.send(*end)
     model.feed(*end)
-    while len(side.done) < len(model.frames):
-        await RisingEdge(dut.clk)
+    await settled(dut, side, model, 0)
     task.cancel()
     check(side.done, model.frames)
     assert [bool(w["flags"] >> FLAGS["bad_line"] & 1) for w in model.frames] == [False, True]

@@ -3,32 +3,43 @@
 
 The video stream pauses at random, the record sink applies random backpressure, registers go over
 AXI4-Lite at their positions in the stream. Stimulus: constrained-random frames with random
-configurations (random_frames), library workpieces (scene_frames), every fault of SPEC 3.1
-(fault_cases), all back to back. LIRS_SEED replays a run.
+configurations (random_frames), the widest and the tallest frames of the parameters with parts in the
+far corner and far from the origin (stream_tb.edge_masks), library workpieces (scene_frames), every
+fault of SPEC 3.1 (fault_cases), all back to back. LIRS_SEED replays a run.
 """
 
 import itertools
+import os
 
 import cocotb
 import pytest
-from cocotb.triggers import RisingEdge
+from cocotb.triggers import Timer, with_timeout
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster, AxiStreamBus, AxiStreamSink
 
 import simlib
-from lirs.fixed.cases import fault_cases, random_frames, scene_frames
+import stream_tb as tb
+from lirs.fixed.cases import fault_cases, frame_events, gray_frame, random_config, random_frames, scene_frames
 from lirs.fixed.core import Core
 from lirs.fixed.layout import REGS, RECORD_WORDS
 from lirs.fixed.params import Params
 from lirs import synth
-from stream_tb import Video, make_rng, params, reset, start_clock
+from test_post_frame import latency_bound
 
-PARAMS = ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")
+AXIL_CYCLES = 64                     # an AXI4-Lite access without pauses: lirs_regs answers within two cycles
 
 
 def core_params():
-    import os
-    p = params()
+    p = tb.params()
     return Params(p.MAX_W, p.MAX_H, p.MAX_RUNS, int(os.environ.get("PARAM_N_LINES", 2)))
+
+
+def edge_frames(rng, p):
+    """Events of stream_tb.edge_masks' frames, in random configurations."""
+    events = []
+    for mask in tb.edge_masks(rng, p):
+        regs = random_config(rng, p, mask.shape[0])
+        events += frame_events(gray_frame(rng, mask, regs), regs)
+    return events
 
 
 def stimulus(rng, p):
@@ -36,6 +47,7 @@ def stimulus(rng, p):
     quick = simlib.level() == "quick"
     seed = int(rng.integers(1 << 31))
     events = random_frames(seed, 40 if quick else 1000, p, max_size=48 if quick else 96)
+    events += edge_frames(rng, p)
     if p.MAX_W >= 200 and p.MAX_H >= 200:
         events += scene_frames("plate", (17.0, 200.5), (120,), seed) + scene_frames("key", (300.0,), (90,), seed)
     for case in fault_cases(p).values():
@@ -60,36 +72,43 @@ async def receive(sink, records):
         records.append(words)
 
 
+async def axil_access(coro):
+    return await with_timeout(coro, AXIL_CYCLES * tb.CLK_NS, "ns")
+
+
 @cocotb.test()
 async def records_equal_the_model(dut):
-    rng = make_rng(dut, "lirs_core")
+    rng = tb.make_rng(dut, "lirs_core")
     p = core_params()
-    await start_clock(dut)
+    await tb.start_clock(dut)
     axil = AxiLiteMaster(AxiLiteBus.from_prefix(dut, "s_axil"), dut.clk, dut.rst)
     sink = AxiStreamSink(AxiStreamBus.from_prefix(dut, "m_axis_rec"), dut.clk, dut.rst)
     sink.set_pause_generator(itertools.cycle([int(v) for v in rng.random(97) < 0.3]))
-    video = Video(dut, rng, idle=0.1)
+    # The post-frame stage takes at most latency_bound(p) cycles per frame (the program, one pass over a
+    # full table per candidate line, the record; the 30 % sink pauses are within its record term's
+    # margin); it works on one frame while the other bank fills. So a SOF waits for a bank, and the
+    # records of the beats sent so far come, within two frames' latency_bound.
+    bound = 2 * latency_bound(p)
+    video = tb.Video(dut, rng, 0.1, bound)
     records = []
     cocotb.start_soon(receive(sink, records))
     events, expected, counts, model = stimulus(rng, p)
-    # no record waits longer than a pass over the table per beat sent, with margin: a hang fails
-    bound = 20000 + 200 * sum(len(ev[1]) for ev in events if ev[0] not in ("write", "reset"))
 
     async def wait_records(n):
-        for _ in range(bound):
+        for _ in range(bound // 64 + 1):
             if len(records) >= n:
                 return
-            await RisingEdge(dut.clk)
-        assert False, f"{len(records)} records after {bound} cycles, want {n}"
+            await Timer(64 * tb.CLK_NS, "ns")
+        assert len(records) >= n, f"{len(records)} records after {bound} cycles, want {n}"
 
     since_reset = 0                   # records before the last reset (FRAMES counts from the reset)
     for i, ev in enumerate(events):
         if ev[0] == "write":
-            await axil.write_dword(REGS[ev[1]][0], ev[2])
+            await axil_access(axil.write_dword(REGS[ev[1]][0], ev[2]))
         elif ev[0] == "reset":
             # a reset abandons records in flight (SPEC 3.1.1): reset once they are all out
             await wait_records(counts[i])
-            await reset(dut)
+            await tb.reset(dut)
             since_reset = counts[i]
         else:
             await video.send(*ev[1:])
@@ -98,8 +117,8 @@ async def records_equal_the_model(dut):
     for i, (got, want) in enumerate(zip(records, expected)):
         assert len(got) == RECORD_WORDS and got == want, f"record {i}"
     assert video.bad_stalls == 0
-    assert await axil.read_dword(REGS["DROPPED"][0]) == model.dropped
-    assert await axil.read_dword(REGS["FRAMES"][0]) == len(expected) - since_reset
+    assert await axil_access(axil.read_dword(REGS["DROPPED"][0])) == model.dropped
+    assert await axil_access(axil.read_dword(REGS["FRAMES"][0])) == len(expected) - since_reset
     dut._log.info(f"{len(expected)} records equal the model")
 
 

@@ -14,6 +14,7 @@ import random
 import cocotb
 import numpy as np
 import pytest
+from cocotb.triggers import with_timeout
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 
 import simlib
@@ -25,6 +26,11 @@ from lirs.fixed.stream import FrameCtrl
 RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
 OFFSETS = {off: name for name, (off, _, _, _) in REGS.items()}
 UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
+PAUSE_PERIOD = 97                    # each channel's pause pattern repeats after this many cycles
+# A transaction passes at most three channels one after the other (AW and W together, then B; AR, then
+# R), each paused at most PAUSE_PERIOD cycles in a row (unless all 97 pauses are set: P = 0.4^97);
+# lirs_regs answers within two cycles, cocotbext-axi adds a few.
+AXIL_CYCLES = 3 * PAUSE_PERIOD + 32
 
 
 def params():
@@ -38,7 +44,7 @@ class Bench:
         pause = random.Random(int(rng.integers(1 << 32)))
         for ch in (self.axil.write_if.aw_channel, self.axil.write_if.w_channel, self.axil.write_if.b_channel,
                    self.axil.read_if.ar_channel, self.axil.read_if.r_channel):
-            ch.set_pause_generator(itertools.cycle([pause.random() < 0.4 for _ in range(97)]))
+            ch.set_pause_generator(itertools.cycle([pause.random() < 0.4 for _ in range(PAUSE_PERIOD)]))
         self.model = FrameCtrl(params())
         self.ro = {}
         self.drive_ro()
@@ -64,11 +70,11 @@ class Bench:
         return self.ro.get(name, 0)
 
     async def write(self, offset, data):
-        resp = await self.axil.write(offset, data)
+        resp = await with_timeout(self.axil.write(offset, data), AXIL_CYCLES * tb.CLK_NS, "ns")
         assert resp.resp == 0, f"write {offset:#x}: response {resp.resp}"
 
     async def read(self, offset):
-        resp = await self.axil.read(offset, 4)
+        resp = await with_timeout(self.axil.read(offset, 4), AXIL_CYCLES * tb.CLK_NS, "ns")
         assert resp.resp == 0, f"read {offset:#x}: response {resp.resp}"
         return int.from_bytes(resp.data, "little")
 
@@ -92,13 +98,13 @@ async def start(dut, name):
     return bench, rng
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def reset_values(dut):
     bench, _ = await start(dut, "reset_values")
     await bench.check_all()
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def words(dut):
     """Whole-word writes of random values: each register keeps its width."""
     bench, rng = await start(dut, "words")
@@ -111,7 +117,7 @@ async def words(dut):
     await bench.check_all()
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def byte_strobes(dut):
     """Writes of one or two bytes change only those bytes (before masking to the width)."""
     bench, rng = await start(dut, "byte_strobes")
@@ -126,7 +132,7 @@ async def byte_strobes(dut):
     await bench.check_all()
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def ignored_writes(dut):
     """Writes to read-only and unmapped offsets change nothing."""
     bench, rng = await start(dut, "ignored_writes")
@@ -140,7 +146,7 @@ async def ignored_writes(dut):
     await bench.check_all()
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def reset_restores(dut):
     bench, rng = await start(dut, "reset_restores")
     for name in RW:

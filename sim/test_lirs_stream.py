@@ -6,12 +6,12 @@ post-frame stage: it accepts descriptors under random backpressure, checks that 
 holds still, reads the bank through its read port and releases it after a random time. Every
 descriptor field (frame id, flags, W_f, H_f, n_runs, the ten moments, bounding box, latched
 registers) and every stored run {y, xb, xa} must equal the model's; DROPPED and in_frame are
-checked after every beat segment; no beat but a SOF may ever wait.
+checked after every beat segment; no beat but a SOF may ever wait, and a SOF no longer than the post
+side takes to free a bank (stream_tb.bank_wait).
 """
 
 import cocotb
 import pytest
-from cocotb.triggers import RisingEdge
 
 import simlib
 import stream_tb as tb
@@ -24,20 +24,23 @@ FIELDS = ("frame_id", "flags", "width", "height", "n_runs",
 STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "table_full")
 
 
-async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 24)):
+async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 24), segs=()):
+    """segs (play segments) first, then a video_scenario of plan."""
     p = tb.params()
     model = tb.Model(p)
     post = tb.PostSide(dut, rng, FIELDS, ready=ready, hold=hold)
     task = cocotb.start_soon(post.run())
-    video = tb.Video(dut, rng, idle)
+    limit = tb.bank_wait(p, ready, hold)
+    video = tb.Video(dut, rng, idle, limit)
 
-    async def settle():
-        while len(post.got) < len(model.frames) or dut.desc_valid.value:
-            await RisingEdge(dut.clk)
+    async def settle():                      # at most two frames (one per bank) are still to go
+        await tb.wait_for(dut, lambda: len(post.got) >= len(model.frames) and not dut.desc_valid.value,
+                          2 * limit, f"{len(model.frames)} descriptors")
 
-    await tb.play(dut, tb.video_scenario(rng, p, plan, small), video, model, settle)
+    await tb.play(dut, list(segs) + tb.video_scenario(rng, p, plan, small), video, model, settle)
     await settle()
     task.cancel()
+    assert model.frames, "no frame closed"
     tb.check_post(post.got, model.frames, FIELDS)
     assert video.bad_stalls == 0, "a beat other than a SOF was stalled"
     dut._log.info(f"{len(model.frames)} frames, {video.sof_stalls} SOF stall cycles")
@@ -59,14 +62,14 @@ def can_overflow(p):
     return (p.MAX_W + 1) // 2 * p.MAX_H > p.MAX_RUNS and p.MAX_RUNS <= 4096
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def random_streams(dut):
     rng = tb.make_rng(dut, "random_streams")
     await start(dut)
     await run_scenario(dut, rng, tb.fault_plan(rng, 60 * tb.scale(), [f for f in tb.FAULTS if f != "runs"]))
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def every_fault(dut):
     """Each fault several times (table overflow once); every stream flag must come up."""
     rng = tb.make_rng(dut, "every_fault")
@@ -80,7 +83,7 @@ async def every_fault(dut):
     assert want <= seen_flags(model), seen_flags(model)
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def back_to_back_tiny(dut):
     """1x1, 1xN and Nx1 frames without idle cycles, descriptors taken at once."""
     rng = tb.make_rng(dut, "back_to_back_tiny")
@@ -88,7 +91,7 @@ async def back_to_back_tiny(dut):
     await run_scenario(dut, rng, [None] * 150 * tb.scale(), idle=0.0, ready=1.0, hold=0, small=(3, 3))
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def descriptor_backpressure(dut):
     """desc_ready rarely high: SOF beats wait for a bank; nothing is lost or repeated."""
     rng = tb.make_rng(dut, "descriptor_backpressure")
@@ -98,13 +101,23 @@ async def descriptor_backpressure(dut):
     assert video.sof_stalls > 0
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def reset_mid_frame(dut):
     """A reset in a frame: no record for it, no_sof on the next frame, which is measured normally."""
     rng = tb.make_rng(dut, "reset_mid_frame")
     await start(dut)
     model, _ = await run_scenario(dut, rng, [None, None, "reset", None, "reset", None, None])
     assert any(w["flags"] >> FLAGS["no_sof"] & 1 for w in model.frames)
+
+
+@cocotb.test()
+async def frames_at_the_limits(dut):
+    """The widest and the tallest frames the parameters allow (stream_tb.edge_segments)."""
+    rng = tb.make_rng(dut, "frames_at_the_limits")
+    p = tb.params()
+    await start(dut)
+    model, _ = await run_scenario(dut, rng, [None] * 4, segs=tb.edge_segments(rng, p))
+    tb.check_edge_frames(model.frames, p)
 
 
 PARAMS = [(16, 16, 8), (64, 48, 4095), (2048, 2048, 4096)]

@@ -3,7 +3,7 @@
 
 frame_ctrl's events drive the module directly, up to one per cycle: frames of random size (1x1, 1xN,
 Nx1, lines shorter than line 0), closed by their FRAME_H-th EOL, by the next SOF or by a SOF that cuts
-the last line, back to back in alternating banks, and a frame with the largest coordinates.
+the last line, back to back in alternating banks, and frames with the largest coordinates.
 """
 
 import cocotb
@@ -21,7 +21,7 @@ LATENCY = 3                          # a frame's results are final three cycles 
 
 async def check_frames(dut, rng, frames, idle):
     """Stream the frames as events; read each bank's results once final, compare with the model.
-    A bank is reopened only after it has been read."""
+    A bank is reopened only after it has been read. Returns the model's expect() of the frames."""
     p = tb.params()
     evs, want = tb.frame_events(p, frames)
     free = [True, True]
@@ -46,14 +46,17 @@ async def check_frames(dut, rng, frames, idle):
             dut.desc_sel.value = bank
             sel.extend((bank, cycle))
 
-    driver = tb.Events(dut, rng, idle, can_open=lambda bank: free[bank])
+    # a SOF waits for its bank at most until the older frame's results are final and read
+    driver = tb.Events(dut, rng, 2 * (LATENCY + 2), idle, can_open=lambda bank: free[bank])
     driver.on_cycle.append(on_cycle)
-    await driver.run(evs, until=lambda: len(got) == len(want))
+    await driver.run(evs, until=lambda: len(got) >= len(want))
+    assert len(got) == len(want)
     for i, (g, w) in enumerate(zip(got, want)):
         tb.compare(g, w, f"frame {i}")
+    return want
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def back_to_back(dut):
     """Random frames at one event per cycle: every line end and frame end costs no cycle."""
     rng = tb.make_rng(dut, "back_to_back")
@@ -61,22 +64,28 @@ async def back_to_back(dut):
     await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 400 * tb.scale()), idle=0.0)
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def with_gaps(dut):
     rng = tb.make_rng(dut, "with_gaps")
     await tb.start_clock(dut)
     await check_frames(dut, rng, tb.event_frames(rng, tb.params(), 200 * tb.scale()), idle=0.4)
 
 
-@cocotb.test(timeout_time=tb.TIMEOUT_MS, timeout_unit="ms")
+@cocotb.test()
 async def largest_coordinates(dut):
-    """x up to MAX_W - 1 and y up to MAX_H - 1, between small frames."""
+    """x up to MAX_W - 1 and y up to MAX_H - 1, between small frames: corner_frame, and the widest and
+    the tallest frames the parameters allow with parts in the far corner and far from the origin
+    (stream_tb.edge_masks)."""
     rng = tb.make_rng(dut, "largest_coordinates")
     p = tb.params()
     await tb.start_clock(dut)
     frames = tb.event_frames(rng, p, 3)
-    frames.insert(1, tb.corner_frame(rng, p))
-    await check_frames(dut, rng, frames, idle=0.0)
+    frames[1:1] = [tb.corner_frame(rng, p)] + [(list(mask), "eol") for mask in tb.edge_masks(rng, p)]
+    want = await check_frames(dut, rng, frames, idle=0.0)
+    corner, wide, _, tall = want[1:5]
+    assert (corner["xmax"], corner["ymax"]) == (p.MAX_W - 1, p.MAX_H - 1)
+    assert (wide["xmax"], wide["ymax"]) == (p.MAX_W - 1, wide["height"] - 1)
+    assert (tall["xmax"], tall["ymax"]) == (tall["width"] - 1, p.MAX_H - 1)
 
 
 PARAMS = [(16, 16), (100, 37), (2048, 2048)] + ([(4096, 4096), (16, 4096)] if simlib.level() == "full" else [])

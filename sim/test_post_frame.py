@@ -18,6 +18,7 @@ from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, RisingEdge, Timer, with_timeout
 
 import simlib
+import stream_tb as tb
 from lirs.fixed.core import frame_beats
 from lirs.fixed.params import Params
 from lirs.fixed.post import post_frame, unpack
@@ -103,10 +104,16 @@ def make_frame(rng, fc, p, kind, size):
     return fd
 
 
+def pass_cycles(runs, rows):
+    """Cycles of one pass over `runs` runs on `rows` rows: per A run its read, split and six sums, per B
+    run its read and a sum, per row the DDA's three operations, each at most its limbs and the
+    pipeline's depth."""
+    return 80 * runs + 30 * rows + 200
+
+
 def pass_bound(y):
-    """Cycles of one pass over the runs of rows y: per A run its read, split and six sums, per B run its
-    read and a sum, per row the DDA's three operations, each at most its limbs and the pipeline's depth."""
-    return 80 * len(y) + 30 * (int(y.max() - y.min()) + 1 if len(y) else 0) + 200
+    """pass_cycles of the runs of rows y."""
+    return pass_cycles(len(y), int(y.max() - y.min()) + 1 if len(y) else 0)
 
 
 def cycle_bound(fd, p, machine):
@@ -117,6 +124,18 @@ def cycle_bound(fd, p, machine):
     steps, machine.steps = machine.steps, 0
     passes = sum(e.startswith("walk") for e in machine.events)
     return 84 * steps + passes * pass_bound(fd.table(p.MAX_RUNS)[0]) + 34 * 8 + 100
+
+
+def latency_bound(p, h=None, w=None):
+    """cycle_bound of any frame of h lines of w pixels (default: any frame) at the parameters p: the
+    program executes at most 2500 + 1400 N_LINES instructions (the fixed part, then per candidate line
+    its setup; the Machine's most over many frames of this bench: 3350 at N_LINES = 1, 4602 at 2, 11621
+    at 8) and walks the table once per candidate line (at most N_LINES; at most MAX_RUNS runs, and
+    ceil(w / 2) a line, on at most h rows), then sends the record. For the defaults (2048, 2048, 4096,
+    2): 1.22 M cycles; the measured worst case is 285 926 (README, make bench)."""
+    h, w = min(h or p.MAX_H, p.MAX_H), w or p.MAX_W
+    runs = min(p.MAX_RUNS, h * ((w + 1) // 2))
+    return 84 * (2500 + 1400 * p.N_LINES) + p.N_LINES * pass_cycles(runs, h) + 34 * 8 + 100
 
 
 class RecordSink:
@@ -190,6 +209,7 @@ class Bench:
         p, dut = self.p, self.dut
         await self.until(lambda: self.released >= submitted, self.bound, "the previous frame released no table")
         self.bound = cycle_bound(fd, p, self.machine)
+        assert self.bound <= latency_bound(p, fd.height, fd.width), f"frame {fd.frame_id}: above latency_bound"
         y, a, b = fd.table(p.MAX_RUNS)
         await FallingEdge(dut.clk)
         dut.we_run.value = 1
@@ -222,16 +242,10 @@ def params():
     return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")))
 
 
-def make_rng(dut):
-    seed = int(os.environ.get("LIRS_SEED") or random.randrange(1 << 32))
-    dut._log.info(f"seed {seed} (replay with LIRS_SEED={seed})")
-    return random.Random(seed)
-
-
 @cocotb.test()
 async def records_match_model(dut):
     p = params()
-    rng = make_rng(dut)
+    rng = random.Random(tb.seed(dut, "records_match_model"))
     bench = Bench(dut, p, rng)
     await bench.start()
     fc = FrameCtrl(p)
@@ -264,7 +278,7 @@ async def reset_recovers(dut):
     """A reset at a random point of a frame's post-frame work abandons the record unless it was complete
     before the reset; the frames after the reset are exact."""
     p = params()
-    rng = make_rng(dut)
+    rng = random.Random(tb.seed(dut, "reset_recovers"))
     bench = Bench(dut, p, rng)
     await bench.start()
     fc = FrameCtrl(p)

@@ -7,16 +7,15 @@ bits) is compiled, written into the engine's program ROM and register file throu
 run from reset until it sends its record; the engine's events are answered at random delays.
 """
 
-import os
 import random
 
 import cocotb
 import numpy as np
-import pytest
 from cocotb.clock import Clock
-from cocotb.triggers import FallingEdge, RisingEdge, Timer
+from cocotb.triggers import FallingEdge, RisingEdge, Timer, with_timeout
 
 import simlib
+import stream_tb as tb
 from lirs.program import isa
 from lirs.program.compiler import Compiler
 from lirs.program.machine import Machine
@@ -24,6 +23,7 @@ from lirs.program.randprog import random_listing
 
 SOURCES = ["post/post_seq.v", "mult16.v", "sdp_ram.v"]
 PROG_DEPTH, REGS_DEPTH = 512, 1024
+CLOCK_NS = 10
 
 
 def compile_text(src):
@@ -36,23 +36,22 @@ def memory(dut, ram):
     return getattr(dut, ram).inf.mem
 
 
-async def run_program(dut, rng, prog):
-    """Load prog, run it until send_record; the register file afterwards."""
+async def run_program(dut, rng, prog, regs, cycles):
+    """Load prog and the register file regs, run it until send_record, failing if an event does not come
+    within `cycles`; the register file afterwards."""
     dut.rst.value = 1
     rom, ra, rb = memory(dut, "u_rom"), memory(dut, "u_ra"), memory(dut, "u_rb")
     for i in range(PROG_DEPTH):
         rom[i].value = prog.words[i] if i < len(prog.words) else 0
-    noise = [rng.randrange(1 << 16) for _ in range(REGS_DEPTH)]     # the variables start as noise
     for i in range(REGS_DEPTH):
-        v = prog.regs_init[i] if i in prog.constants else noise[i]
-        ra[i].value = v
-        rb[i].value = v
+        ra[i].value = regs[i]
+        rb[i].value = regs[i]
     for _ in range(3):
         await RisingEdge(dut.clk)
     dut.rst.value = 0
     steps = 0
     while True:                                      # answer every event, send_record ends the program
-        await RisingEdge(dut.ev_valid)
+        await with_timeout(RisingEdge(dut.ev_valid), cycles * CLOCK_NS, "ns")
         code = int(dut.ev_code.value)
         await Timer(rng.randrange(1, 30) * 10, "ns")
         await FallingEdge(dut.clk)
@@ -63,15 +62,13 @@ async def run_program(dut, rng, prog):
         if isa.EVENTS[code] == "send_record":
             break
         assert steps < 10, f"the program loops (events {code})"
-    return [int(ra[i].value) for i in range(REGS_DEPTH)], noise
+    return [int(ra[i].value) for i in range(REGS_DEPTH)]
 
 
 @cocotb.test()
 async def random_programs_equal_the_machine(dut):
-    seed = int(os.environ.get("LIRS_SEED") or random.randrange(1 << 32))
-    dut._log.info(f"seed {seed} (replay with LIRS_SEED={seed})")
-    rng = random.Random(seed)
-    Clock(dut.clk, 10, unit="ns").start()
+    rng = random.Random(tb.seed(dut, "random_programs_equal_the_machine"))
+    Clock(dut.clk, CLOCK_NS, unit="ns").start()
     dut.ev_ready.value = 0
     dut.in_data.value = 0
     count = 12 if simlib.level() == "quick" else 200
@@ -79,10 +76,14 @@ async def random_programs_equal_the_machine(dut):
         src, want = random_listing(np.random.default_rng(rng.randrange(1 << 32)), n_stmts=rng.choice([20, 40, 60]))
         prog = compile_text(src)
         assert len(prog.words) <= PROG_DEPTH
-        got, noise = await run_program(dut, rng, prog)
+        noise = [rng.randrange(1 << 16) for _ in range(REGS_DEPTH)]     # the variables start as noise
+        regs = [prog.regs_init[i] if i in prog.constants else noise[i] for i in range(REGS_DEPTH)]
         m = Machine(prog)
-        m.regs = [prog.regs_init[i] if i in prog.constants else noise[i] for i in range(REGS_DEPTH)]
+        m.regs = list(regs)
         m.run()
+        # the machine's instruction count bounds the engine: each at most 12 cycles of overhead and 72
+        # slots (as test_post_frame.cycle_bound), plus reset
+        got = await run_program(dut, rng, prog, regs, 84 * m.steps + 100)
         assert {name: m.variable(name) for name in want} == want
         diff = [i for i in range(REGS_DEPTH) if got[i] != m.regs[i]]
         assert not diff, f"program {k}: limbs {diff[:8]} differ, e.g. rtl {got[diff[0]]} machine {m.regs[diff[0]]}"

@@ -7,18 +7,18 @@ import os
 import random
 
 import cocotb
-import numpy as np
 import pytest
 from cocotb.clock import Clock
 from cocotb.triggers import RisingEdge, Timer
 
 import simlib
+import stream_tb as tb
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import ports
 from lirs.program.build import program
 from lirs.program.machine import Machine, to_int, to_limbs, walk_pass
-from test_post_frame import KINDS, make_frame, pass_bound
+from test_post_frame import make_frame, pass_bound
 
 SOURCES = ["../sim/tb_table_walk.v", "post/table_walk.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
 CLOCK_NS = 10
@@ -84,9 +84,7 @@ async def run_pass(dut, p, table, v, ov):
 @cocotb.test()
 async def passes_equal_the_model(dut):
     p = params()
-    seed = int(os.environ.get("LIRS_SEED") or random.randrange(1 << 32))
-    dut._log.info(f"seed {seed} (replay with LIRS_SEED={seed})")
-    rng = random.Random(seed)
+    rng = random.Random(tb.seed(dut, "passes_equal_the_model"))
     Clock(dut.clk, CLOCK_NS, unit="ns").start()
     dut.start.value = 0
     dut.rst.value = 1

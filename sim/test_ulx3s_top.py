@@ -11,7 +11,7 @@ from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, Timer, with_timeout
 
 import simlib
-from lirs.board import Decoder, encode_frame, encode_read, encode_reset, encode_write, schedule
+from lirs.board import Decoder, encode_frame, encode_read, encode_reset, encode_write, frame_shape, schedule
 from lirs.engines import run_events
 from lirs.fixed.cases import frame_events, random_frames
 from lirs.fixed.core import frame_beats
@@ -19,6 +19,7 @@ from lirs.fixed.layout import RECORD_WORDS, REGS
 from lirs.fixed.params import Params
 from lirs import synth
 from stream_tb import make_rng
+from test_post_frame import latency_bound
 
 CORE = [str(simlib.REPO / s) for s in synth.CORE_SOURCES]
 BOARD = ["boards/ulx3s/ulx3s_top.v", "boards/ulx3s/uart_link.v", "boards/ulx3s/uart_rx.v",
@@ -29,6 +30,18 @@ CLK_NS = 10
 BIT_NS = round(25e6 * CLK_MULT / BAUD) * CLK_NS           # ulx3s_top's clocks per bit, at the model's clock
 TIMEOUT_CLOCKS = 25_000 * CLK_MULT * TIMEOUT_MS            # uart_link's TIMEOUT in ulx3s_top
 ID = REGS["ID"][2]
+RECORD_BYTES = 1 + 4 * RECORD_WORDS
+
+
+def line_ns(n_bytes):
+    """Time n bytes take on the line (start, eight data and stop bits each)."""
+    return n_bytes * 10 * BIT_NS
+
+
+def latency_ns(shapes):
+    """The post-frame stage's latency bound (at the core's default parameters) summed over frames of
+    the given (height, width)."""
+    return sum(latency_bound(Params(), h, w) for h, w in shapes) * CLK_NS
 
 
 class Host:
@@ -63,11 +76,22 @@ class Host:
         while len(self.records) < n:
             await Timer(20 * BIT_NS, unit="ns")
 
+    async def wait_records_bounded(self, n, shapes):
+        """wait_records, failing after twice the time the records take on the line plus the post-frame
+        latency bound of frames of the given shapes."""
+        await with_timeout(self.wait_records(n), 2 * line_ns(n * RECORD_BYTES) + latency_ns(shapes), "ns")
+
     async def read(self, name):
+        """A register read, failing after twice the time of request and answer (5 bytes) on the line plus
+        1000 clocks for the link and lirs_regs."""
         await self.send(encode_read(name))
         n = len(self.values)
-        while len(self.values) == n:
-            await Timer(10 * BIT_NS, unit="ns")
+
+        async def answer():
+            while len(self.values) == n:
+                await Timer(10 * BIT_NS, unit="ns")
+
+        await with_timeout(answer(), 2 * line_ns(len(encode_read(name)) + 5) + 1000 * CLK_NS, "ns")
         return self.values.pop()
 
     async def run(self, events):
@@ -81,10 +105,12 @@ class Host:
         return self.records[start:]
 
     async def run_bounded(self, events):
-        """run(), failing after twice the time the bytes take on the line (plus 1 ms)."""
+        """run(), failing after twice the time the bytes take on the line plus the post-frame latency
+        bound of every frame (the schedule may wait for each frame's record)."""
         steps, total = schedule(events)
-        line_bytes = sum(len(d) for d, _ in steps) + total * (1 + 4 * RECORD_WORDS)
-        return await with_timeout(self.run(events), 2 * line_bytes * 10 * BIT_NS + 1_000_000, "ns")
+        line_bytes = sum(len(d) for d, _ in steps) + total * RECORD_BYTES
+        shapes = [frame_shape(*ev[1:])[::-1] for ev in events if ev[0] == "beats"]
+        return await with_timeout(self.run(events), 2 * line_ns(line_bytes) + latency_ns(shapes), "ns")
 
 
 async def start(dut):
@@ -144,7 +170,7 @@ async def timeout_error_and_reset_button(dut):
     await host.send(encode_reset() + encode_write("FRAME_H", 6) + encode_frame(*frame_beats(img))[:5 + cut])
     await Timer((TIMEOUT_CLOCKS + 1000) * CLK_NS, unit="ns")
     await host.send(encode_frame(*frame_beats(img)))
-    await host.wait_records(2)
+    await host.wait_records_bounded(2, [img.shape] * 2)
     beats = frame_beats(img)
     events = [("write", "FRAME_H", 6), ("beats",) + tuple(b[:cut] for b in beats), ("beats",) + beats]
     expected, _ = run_events("fixed", events, Params())

@@ -10,6 +10,9 @@ import numpy as np
 import pytest
 
 from lirs.angles import angle_diff
+from lirs.bench import bench_frame
+from lirs.config import LirsConfig
+from lirs.measure import measure_image
 from lirs.scene import Placement, Scene, render
 
 
@@ -64,8 +67,8 @@ def test_json_rotation_against_reference(images):
         (str(images["turned"]), 500, 400, "float", "subpixel")
     (obj,) = doc["objects"]
     assert doc["status"] == [] and obj["status"] == []
-    assert abs(angle_diff(obj["rotation_deg"], 135.0)) < 0.02
-    assert obj["centroid"] == pytest.approx([251.3, 198.6], abs=0.01)
+    assert abs(angle_diff(obj["rotation_deg"], 135.0)) < 0.0005              # worst measured 0.00011
+    assert obj["centroid"] == pytest.approx([251.3, 198.6], abs=0.001)     # worst measured 0.00015
 
 
 def test_table_lists_every_part(images):
@@ -75,14 +78,20 @@ def test_table_lists_every_part(images):
     assert r.stdout.count(" ok") == 3
 
 
-def test_identity_remc_and_options_are_accepted(images):
-    plain = json.loads(lirs("measure", images["two"], "--json").stdout)
-    r = lirs("measure", images["two"], "--json", "--remc", images["identity"], "--alpha", "90", "--iter-limit", "2",
-             "--denoise", "median")
+def test_options_take_effect_and_identity_remc_changes_nothing(images):
+    """Non-default options change the separation line as they say; an identity REMC matrix changes nothing."""
+    opts = ("--alpha", "60", "--iter-limit", "3", "--denoise", "median", "--json")
+    plain = json.loads(lirs("measure", images["two"], "--json").stdout)["objects"]
+    tuned = json.loads(lirs("measure", images["two"], *opts).stdout)["objects"]
+    r = lirs("measure", images["two"], *opts, "--remc", images["identity"])
     assert r.returncode == 0, r.stderr
-    doc = json.loads(r.stdout)
-    assert [o["direction_deg"] for o in doc["objects"]] == \
-        pytest.approx([o["direction_deg"] for o in plain["objects"]], abs=0.05)
+    remc = json.loads(r.stdout)["objects"]
+    assert len(plain) == len(tuned) == len(remc) == 2
+    for p, t, c in zip(plain, tuned, remc):
+        assert angle_diff(p["lirs"]["line_deg"], p["axis_deg"] + 90 * p["lirs"]["n"], 180.0) == pytest.approx(0, abs=1e-9)
+        assert angle_diff(t["lirs"]["line_deg"], t["axis_deg"] + 60 * t["lirs"]["n"], 180.0) == pytest.approx(0, abs=1e-9)
+        assert c["direction_deg"] == pytest.approx(t["direction_deg"], abs=1e-9)
+        assert c["lirs"]["areas"] == pytest.approx(t["lirs"]["areas"], rel=1e-12)
 
 
 def test_blank_image_reports_empty(images):
@@ -153,5 +162,14 @@ def test_bench_table_and_json(tmp_path):
     assert r.returncode == 0, r.stderr
     assert "| float LIRS, binary |" in r.stdout and "| opencv" in r.stdout
     doc = json.loads(out.read_text())
-    assert [row["name"] for row in doc["results"]][1:] == ["float LIRS, binary", "float LIRS, subpixel"]
-    assert all(row["median_ms"] > 0 for row in doc["results"])
+    rows = {row["name"]: row for row in doc["results"]}
+    assert list(rows)[1:] == ["float LIRS, binary", "float LIRS, subpixel"]
+    for row in rows.values():
+        assert 0 < row["min_ms"] <= row["median_ms"] and row["repeats"] == 2
+        assert f"| {row['angle_deg']:.4f} | {row['median_ms']:.2f} | {row['min_ms']:.2f} |" in r.stdout
+    # every timed row did the whole measurement: the bench plate at 37 degrees, against the float reference
+    (obj,) = measure_image(bench_frame(), LirsConfig(), "subpixel")
+    assert rows["float LIRS, subpixel"]["angle_deg"] == pytest.approx(obj["direction_deg"], abs=1e-9)
+    assert abs(angle_diff(rows["float LIRS, binary"]["angle_deg"], obj["direction_deg"])) < 0.1
+    axis = rows["opencv threshold + moments (axis only)"]["angle_deg"]
+    assert abs(angle_diff(axis, obj["axis_deg"], 180.0)) < 0.1

@@ -2,6 +2,7 @@
 """The bit-exact fixed model against independent per-pixel evaluations (SPEC sections 3-4)."""
 
 import ast
+import math
 from pathlib import Path
 
 import cv2
@@ -9,8 +10,8 @@ import numpy as np
 import pytest
 
 from lirs.fixed import gen_layout
-from lirs.fixed.cases import fault_cases, frame_events, gray_frame, random_frames, random_part, random_regs
-from lirs.fixed.core import Core, frame_beats
+from lirs.fixed.cases import fault_cases, frame_events, gray_frame, random_config, random_frames, random_part
+from lirs.fixed.core import Core
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.post import unpack
@@ -41,18 +42,19 @@ def random_cases(seed, count, max_size=96):
     rng = np.random.default_rng(seed)
     for _ in range(count):
         w, h = (int(v) for v in rng.integers(8, max_size + 1, 2))
-        regs = default_regs()
-        regs.update(random_regs(rng, Params()), THRESHOLD=int(rng.integers(1, 256)), CTRL=int(rng.integers(0, 2)),
-                    FRAME_H=h)
+        regs = dict(default_regs(), **random_config(rng, Params(), h))
         mask = random_part(rng, w, h)
         yield mask, gray_frame(rng, mask, regs), regs
+
+
+MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
 
 
 def test_accumulators_equal_opencv_moments():
     for mask, image, regs in random_cases(1, 200):
         r = run(frame_events(image, regs))[0]
         m = cv2.moments(mask.astype(np.uint8), binaryImage=True)
-        for k in ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03"):
+        for k in MOMENTS:
             assert r.fields[k] == m[k], k
 
 
@@ -95,11 +97,27 @@ def test_overlap_equals_per_pixel_mirror_count():
         assert r.fields["overlap"] == expect
 
 
-def test_per_row_split_sums_add_up():
-    for mask, image, regs in random_cases(5, 30):
+def test_per_row_split_sums_equal_per_pixel_row_counts():
+    """The per-line split sums (the hardware's intermediate values) row by row against sign(F) per pixel."""
+    checked = 0
+    for mask, image, regs in random_cases(5, 40):
         r = run(frame_events(image, regs), per_row=True)[0]
-        for split, rows in zip(r.inter.get("splits", []), r.inter.get("split_rows", [])):
-            assert all(int(rows[k].sum()) == v for k, v in split.items())
+        if "lines" not in r.inter:
+            continue
+        n, m10, m01 = r.fields["m00"], r.fields["m10"], r.fields["m01"]
+        ys, xs = np.nonzero(mask)
+        for line, rows in zip(r.inter["lines"], r.inter["split_rows"]):
+            f = np.array([line["S"] * (m10 - n * int(x)) + line["C"] * (m01 - n * int(y)) for x, y in zip(xs, ys)])
+            for side, sel in (("P", f > 0), ("Q", f < 0)):
+                want = np.zeros(mask.shape[0], np.int64)
+                np.add.at(want, ys[sel], 1)
+                assert np.array_equal(rows["N" + side], want)
+                want[:] = 0
+                np.add.at(want, ys[sel], xs[sel])
+                assert np.array_equal(rows["X" + side], want)
+                assert np.array_equal(rows["Y" + side], np.arange(mask.shape[0]) * rows["N" + side])
+            checked += 1
+    assert checked > 40
 
 
 def test_chunking_does_not_change_records():
@@ -178,7 +196,14 @@ def test_extreme_frames_stay_within_widths():
         corner[: h // 8, : w // 8] = 255
         for img in (np.full((h, w), 255, np.uint8), skew, corner, skew[::-1, ::-1].copy()):
             r = run(frame_events(img), p)[0]
-            assert r.fields["m00"] == int((img > 127).sum())
+            ys, xs = (v.astype(np.int64) for v in np.nonzero(img > 127))     # < 2^55 at 2048 x 2048
+            for k in MOMENTS:
+                assert r.fields[k] == int((xs ** int(k[1]) * ys ** int(k[2])).sum()), k
+        # the full frame reaches every moment width but the bits SPEC 2 drops (1/(p+1) (q+1) and the sign)
+        full = run(frame_events(np.full((h, w), 255, np.uint8)), p)[0].fields
+        for k in MOMENTS:
+            slack = math.ceil(math.log2((int(k[1]) + 1) * (int(k[2]) + 1))) + 1
+            assert full[k].bit_length() >= p.MW(int(k[1]), int(k[2])) - slack, k
 
 
 def test_record_pack_round_trip():

@@ -25,14 +25,14 @@ def test_fixed_matches_float(name):
         (fl,) = measure.measure_image(img, CFG)
         (fx,) = engines.measure_image(img, CFG, "fixed")
         assert fx["moments"] == fl["moments"] and fx["bbox"] == fl["bbox"]
-        assert fx["centroid"] == pytest.approx(fl["centroid"], abs=2 ** -16)
+        assert fx["centroid"] == pytest.approx(fl["centroid"], abs=2 ** -17)       # SPEC 4.2: rounded to nearest
         if "isotropic" not in fx["status"]:
-            assert abs(angle_diff(fx["axis_deg"], fl["axis_deg"], 180.0)) < 1e-3
+            assert abs(angle_diff(fx["axis_deg"], fl["axis_deg"], 180.0)) < 4e-5      # worst measured 1.4e-5
         if symmetry == "centro":
             assert "centrosymmetric" in fx["status"]
         elif symmetry == "kfold3":
             assert "isotropic" in fx["status"]
         else:
             assert fx["status"] == fl["status"] == []
-            assert abs(angle_diff(fx["direction_deg"], fl["direction_deg"])) < 0.01
+            assert abs(angle_diff(fx["direction_deg"], fl["direction_deg"])) < 0.01   # SPEC 8; worst 0.0045
             assert fx["lirs"]["n"] == fl["lirs"]["n"]

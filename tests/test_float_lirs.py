@@ -81,7 +81,8 @@ def test_square_fraction_against_supersampling():
 
 # --- the paper's sweep ----------------------------------------------------------------------------------------
 
-@pytest.mark.parametrize("mode,limit", [("binary", 0.1), ("subpixel", 0.03)])
+# the paper's 0.1 degree for binary (worst measured 0.034); sub-pixel: worst measured 0.00014
+@pytest.mark.parametrize("mode,limit", [("binary", 0.1), ("subpixel", 0.0004)])
 def test_plate_sweep_every_degree(mode, limit):
     spec = SweepSpec(shape="plate", size=420, width=640, height=640, start=1, stop=360, step=1)
     rows, _ = run_sweep(spec, lambda g: M.measure_image(g, CFG, mode))
@@ -96,14 +97,14 @@ def test_subpixel_beats_binary_over_several_shapes():
         spec = SweepSpec(shape=shape, size=300, width=520, height=520, start=1, stop=360, step=23)
         worst[shape] = [summary(run_sweep(spec, lambda g: M.measure_image(g, CFG, mode))[0], spec)["max_abs_error_deg"]
                         for mode in M.MODES]
-    assert all(sub < 0.01 for _, sub in worst.values())
+    assert all(sub < 0.0015 for _, sub in worst.values())      # worst measured 0.00051 (notched_disc)
     assert max(sub for _, sub in worst.values()) < 0.5 * max(b for b, _ in worst.values())
 
 
 def test_subpixel_tolerates_noise_and_blur():
     spec = SweepSpec(shape="plate", size=420, width=640, height=640, start=1, stop=360, step=29, noise=3, blur=1.0)
     s = summary(run_sweep(spec, lambda g: M.measure_image(g, CFG, "subpixel"))[0], spec)
-    assert s["max_abs_error_deg"] < 0.02
+    assert s["max_abs_error_deg"] < 0.012                       # worst measured 0.0040
 
 
 # --- the shape library -----------------------------------------------------------------------------------------
@@ -116,10 +117,27 @@ def _frame(shape, angle, size=300, canvas=500):
     return render(Scene(canvas, canvas, [Placement(shape, c + 0.27, c - 0.19, angle, size)]))[0]
 
 
-@pytest.mark.parametrize("mode,tol", [("binary", 0.5), ("subpixel", 0.02)])
+# (binary, sub-pixel) bounds in degrees, 2 to 3 times the worst measured over ANGLES (in the comment)
+LIBRARY_TOL = {
+    "plate": (0.06, 0.0003),            # 0.026, 0.00009
+    "l_bracket": (0.15, 0.0004),        # 0.071, 0.00014
+    "tee": (0.04, 0.0004),              # 0.018, 0.00014
+    "key": (0.1, 0.0015),               # 0.050, 0.00057
+    "notched_disc": (0.7, 0.0015),      # 0.335, 0.00056
+    "crescent": (0.17, 0.003),          # 0.081, 0.00135
+    "arrow": (0.25, 0.001),             # 0.114, 0.00037
+    "rectangle": (0.025, 0.0003),       # 0.012, 0.00011
+    "ellipse": (0.08, 0.0006),          # 0.039, 0.00023
+    "s_shape": (0.03, 0.0004),          # 0.015, 0.00014
+    "parallelogram": (0.08, 0.0006),    # 0.038, 0.00026
+}
+
+
+@pytest.mark.parametrize("mode", M.MODES)
 @pytest.mark.parametrize("shape", SHAPE_NAMES)
-def test_library_shape_is_right_or_flagged(shape, mode, tol):
+def test_library_shape_is_right_or_flagged(shape, mode):
     sym = SHAPE_SYMMETRY[shape]
+    tol = LIBRARY_TOL.get(shape, (None, None))[M.MODES.index(mode)]
     ref = M.measure_image(_frame(shape, 0.0), CFG, mode)[0]
     for angle in ANGLES:
         (obj,) = M.measure_image(_frame(shape, angle), CFG, mode)
@@ -149,7 +167,7 @@ def test_dark_parts_measure_like_bright_ones(mode):
 def test_reference_image_sets_rotation_zero():
     ref = _frame("key", 20.0)
     (obj,) = M.measure_image(_frame("key", 137.0), CFG, "subpixel", reference=ref)
-    assert angle_diff(obj["rotation_deg"], 117.0) == pytest.approx(0, abs=0.02)
+    assert angle_diff(obj["rotation_deg"], 117.0) == pytest.approx(0, abs=0.0015)    # key: see LIBRARY_TOL
     cfg = LirsConfig(ref_angle_deg=obj["direction_deg"])
     assert M.measure_image(_frame("key", 137.0), cfg, "subpixel")[0]["rotation_deg"] == pytest.approx(0, abs=1e-9)
 
@@ -185,8 +203,9 @@ def alone_at(scene, part, angle):
     return Scene(scene.width, scene.height, [Placement(part["shape"], part["x"], part["y"], angle, part["size"])])
 
 
-@pytest.mark.parametrize("mode,tol", [("binary", 0.5), ("subpixel", 0.05)])
-def test_every_part_of_a_crowded_frame(mode, tol):
+# (direction degrees, centroid px): worst measured binary 0.055, 0.075; sub-pixel 0.00053, 0.00024
+@pytest.mark.parametrize("mode,tol,tol_px", [("binary", 0.15, 0.2), ("subpixel", 0.0015, 0.0008)])
+def test_every_part_of_a_crowded_frame(mode, tol, tol_px):
     shapes = ("plate", "l_bracket", "key", "arrow", "tee", "rectangle", "ellipse")
     scene = random_scene(6, 1000, 800, shapes=shapes, size_range=(180, 300), seed=11)
     img, truth = render(scene)
@@ -194,7 +213,7 @@ def test_every_part_of_a_crowded_frame(mode, tol):
     assert len(objs) == len(scene.parts)
     for obj in objs:
         part = min(truth["parts"], key=lambda p: math.dist(p["centroid_px"], obj["centroid"]))
-        assert math.dist(part["centroid_px"], obj["centroid"]) < 0.2
+        assert math.dist(part["centroid_px"], obj["centroid"]) < tol_px
         alone = alone_at(scene, part, 0.0)
         (template,) = M.measure_image(render(alone)[0], CFG, mode)
         period = 180.0 if part["symmetry"] == "centro" else 360.0
@@ -211,7 +230,7 @@ def test_sort_cell_brings_every_part_to_the_target():
         if r["shape"] == "triangle":
             assert not r["placed"] and r["rotation"] is None and "isotropic" in r["status"]
         else:
-            assert abs(r["residual"]) < 0.02 and abs(r["true_residual"]) < 0.02
+            assert abs(r["residual"]) < 0.002 and abs(r["true_residual"]) < 0.002     # worst measured 0.00079
 
 
 # --- REMC -----------------------------------------------------------------------------------------------------
@@ -230,7 +249,8 @@ def test_remc_removes_the_tilt_error():
             rows, _ = run_sweep(spec, lambda g: M.measure_image(g, CFG, mode, remc))
             err[remc is None, mode] = summary(rows, spec)["max_abs_error_deg"]
     assert err[True, "binary"] > 0.5 and err[True, "subpixel"] > 0.5
-    assert err[False, "binary"] < 0.05 and err[False, "subpixel"] < 0.01
+    # worst measured: 1.5 uncorrected; corrected 0.015 binary, 0.000074 sub-pixel
+    assert err[False, "binary"] < 0.04 and err[False, "subpixel"] < 0.0002
 
 
 def test_remc_identity_changes_nothing():

@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
 """Time per frame of the measurement engines on one rendered 1628x1236 frame with a single part.
 
-A row is (name, callable(gray) -> anything); the median over repeats is reported. The OpenCV-only
-baseline (threshold, cv2.moments, principal axis) gives the axis modulo 180 degrees, the floor any LIRS
-implementation is compared with.
+A row is (name, callable(gray) -> angle in degrees); the median time over repeats is reported, with the
+angle the row measured, so a row that times broken work shows it. The OpenCV-only baseline (threshold,
+cv2.moments, principal axis) gives the axis modulo 180 degrees, the floor any LIRS implementation is
+compared with; the LIRS rows give the direction of the frame's one part.
 """
 
 import math
@@ -30,40 +31,49 @@ def opencv_axis(gray, threshold):
     return math.degrees(-0.5 * math.atan2(2 * m["mu11"], m["mu20"] - m["mu02"])) % 180.0
 
 
+def direction(objects):
+    """The direction of a frame's one part (None when the frame has no single part with a direction)."""
+    return objects[0]["direction_deg"] if len(objects) == 1 else None
+
+
 def default_rows(cfg, pre):
     return [
         ("opencv threshold + moments (axis only)", lambda g: opencv_axis(g, cfg.threshold)),
-        ("float LIRS, binary", lambda g: measure_image(g, cfg, "binary", pre=pre)),
-        ("float LIRS, subpixel", lambda g: measure_image(g, cfg, "subpixel", pre=pre)),
+        ("float LIRS, binary", lambda g: direction(measure_image(g, cfg, "binary", pre=pre))),
+        ("float LIRS, subpixel", lambda g: direction(measure_image(g, cfg, "subpixel", pre=pre))),
     ]
 
 
 def engine_rows(names, cfg, pre):
     """Rows for engines of lirs.engines (fixed, rtl, hls)."""
     from . import engines
-    return [(f"{name} engine", lambda g, name=name: engines.measure_image(g, cfg, name, pre)) for name in names]
+    return [(f"{name} engine", lambda g, name=name: direction(engines.measure_image(g, cfg, name, pre)))
+            for name in names]
 
 
 def time_rows(rows, gray, repeats=30, warmup=2):
-    """[{name, median_ms, min_ms, repeats}] for every row, timed one after another on the same frame."""
+    """[{name, angle_deg, median_ms, min_ms, repeats}] for every row, timed one after another on the same frame."""
     out = []
     for name, fn in rows:
         for _ in range(warmup):
-            fn(gray)
+            angle = fn(gray)
         times = []
         for _ in range(repeats):
             t0 = time.perf_counter()
-            fn(gray)
+            angle = fn(gray)
             times.append((time.perf_counter() - t0) * 1e3)
-        out.append(dict(name=name, median_ms=statistics.median(times), min_ms=min(times), repeats=repeats))
+        out.append(dict(name=name, angle_deg=angle, median_ms=statistics.median(times), min_ms=min(times),
+                        repeats=repeats))
     return out
 
 
 def markdown(results, frame_desc):
     lines = [f"Time per frame, {frame_desc} (median of {results[0]['repeats']} runs)", "",
-             "| engine | median (ms) | min (ms) | frames/s | speed-up vs paper |", "| --- | ---: | ---: | ---: | ---: |",
-             f"| paper: C++/OpenCV 3.2, i5-6300HQ (reported) | {PAPER_MS:.2f} | | {1e3 / PAPER_MS:.0f} | 1.0 |"]
+             "| engine | angle (deg) | median (ms) | min (ms) | frames/s | speed-up vs paper |",
+             "| --- | ---: | ---: | ---: | ---: | ---: |",
+             f"| paper: C++/OpenCV 3.2, i5-6300HQ (reported) | | {PAPER_MS:.2f} | | {1e3 / PAPER_MS:.0f} | 1.0 |"]
     for r in results:
-        lines.append(f"| {r['name']} | {r['median_ms']:.2f} | {r['min_ms']:.2f} | {1e3 / r['median_ms']:.0f} | "
+        angle = "none" if r["angle_deg"] is None else f"{r['angle_deg']:.4f}"
+        lines.append(f"| {r['name']} | {angle} | {r['median_ms']:.2f} | {r['min_ms']:.2f} | {1e3 / r['median_ms']:.0f} | "
                      f"{PAPER_MS / r['median_ms']:.1f} |")
     return "\n".join(lines)

@@ -34,6 +34,13 @@ def random_regs(rng, params):
     }
 
 
+def random_config(rng, params, frame_h):
+    """random_regs with a random THRESHOLD (>= 1) and polarity, for frames of frame_h lines."""
+    regs = random_regs(rng, params)
+    regs.update(THRESHOLD=int(rng.integers(1, 256)), CTRL=int(rng.integers(0, 2)), FRAME_H=frame_h)
+    return regs
+
+
 def random_part(rng, w, h):
     """A random workpiece mask: polygon, ellipse with holes, or a blob cluster, inside a w x h frame."""
     m = np.zeros((h, w), np.uint8)
@@ -76,8 +83,7 @@ def random_frames(seed, count, params=None, max_size=96):
     for _ in range(count):
         w = int(rng.integers(1, max_size + 1))
         h = int(rng.integers(1, max_size + 1))
-        regs = random_regs(rng, params)
-        regs.update(THRESHOLD=int(rng.integers(1, 256)), CTRL=int(rng.integers(0, 2)), FRAME_H=h)
+        regs = random_config(rng, params, h)
         mask = random_part(rng, w, h) if min(w, h) >= 4 else rng.random((h, w)) < 0.5
         events += frame_events(gray_frame(rng, mask, regs), regs)
     return events

@@ -80,10 +80,11 @@ $(MSTAMP): $(STAMP) requirements-mutate.txt
 	touch $@
 
 mutate: $(MSTAMP)
-	mkdir -p $(BUILD)/mutate
-	cd $(BUILD)/mutate && for f in tests pytest.ini setup.cfg; do ln -sfn $(abspath $$f) $$f; done && \
-		ln -sfn $(abspath reference/lirs) lirs && $(abspath $(BIN))/mutmut run --max-children $(JOBS) && \
-		$(abspath $(BIN))/mutmut results
+	rm -rf $(BUILD)/mutate && mkdir -p $(BUILD)/mutate
+	ln -s $(abspath reference/lirs) $(abspath tests) $(abspath pytest.ini) $(abspath setup.cfg) $(BUILD)/mutate/
+	cd $(BUILD)/mutate && { $(abspath $(BIN))/mutmut run --max-children $(JOBS) > run.log 2>&1 || { tail -40 run.log; exit 1; }; }
+	cd $(BUILD)/mutate && $(abspath $(BIN))/mutmut results > survivors.txt
+	cat $(BUILD)/mutate/survivors.txt
 
 clean:
 	rm -rf $(BUILD)

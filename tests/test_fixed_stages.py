@@ -758,7 +758,8 @@ def stream(lengths, sof=(0,), frame_h=0, value=255):
 
 def test_line_lengths_against_the_first_line():
     p = Params(MAX_W=16)
-    for lengths, bad, m00 in (([5, 3, 5], True, 13), ([4, 6, 4], True, 12), ([16, 16], False, 32), ([6, 6, 6], False, 18)):
+    cases = (([5, 3, 5], True, 13), ([4, 6, 4], True, 12), ([16, 16], False, 32), ([6, 6, 6], False, 18))
+    for lengths, bad, m00 in cases:
         ctrl = FrameCtrl(p)
         ctrl.write("FRAME_H", len(lengths))
         (fd,) = ctrl.feed(*stream(lengths))

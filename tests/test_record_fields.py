@@ -15,12 +15,12 @@ import numpy as np
 import pytest
 
 from lirs.fixed.cases import frame_events, gray_frame, random_config, random_part
-from lirs.fixed.core import Core
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import default_regs
 from lirs.scene import Placement, Scene, render
 from lirs.shapes import SHAPE_NAMES
+from test_fixed_model import run
 
 TURN = 1 << 24
 DEG = TURN / 360.0
@@ -32,14 +32,7 @@ LINE_EPS = 1e-5      # the 20-bit line may sit this far (radians) from theta + n
 
 
 def record(img, regs, p):
-    core = Core(p)
-    out = []
-    for ev in frame_events(img, regs):
-        if ev[0] == "write":
-            core.write(ev[1], ev[2])
-        else:
-            out += core.feed(*ev[1:])
-    (r,) = out
+    (r,) = run(frame_events(img, regs), p)
     return r.fields
 
 

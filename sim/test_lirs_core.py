@@ -101,19 +101,29 @@ async def records_equal_the_model(dut):
             await Timer(64 * tb.CLK_NS, "ns")
         assert len(records) >= n, f"{len(records)} records after {bound} cycles, want {n}"
 
+    async def settle(n):
+        """n records out, the post-frame stage idle (STATUS bit 1), and not one record more."""
+        await wait_records(n)
+        for _ in range(bound // AXIL_CYCLES + 1):
+            if not await axil_access(axil.read_dword(REGS["STATUS"][0])) & 2:
+                break
+        else:
+            assert False, f"post-frame stage still busy {bound} cycles after record {n}"
+        await Timer(8 * tb.CLK_NS, "ns")
+        assert len(records) == n, f"{len(records)} records, want {n}"
+
     since_reset = 0                   # records before the last reset (FRAMES counts from the reset)
     for i, ev in enumerate(events):
         if ev[0] == "write":
             await axil_access(axil.write_dword(REGS[ev[1]][0], ev[2]))
         elif ev[0] == "reset":
             # a reset abandons records in flight (SPEC 3.1.1): reset once they are all out
-            await wait_records(counts[i])
+            await settle(counts[i])
             await tb.reset(dut)
             since_reset = counts[i]
         else:
             await video.send(*ev[1:])
-    await wait_records(len(expected))
-    assert len(records) == len(expected)
+    await settle(len(expected))
     for i, (got, want) in enumerate(zip(records, expected)):
         assert len(got) == RECORD_WORDS and got == want, f"record {i}"
     assert video.bad_stalls == 0

@@ -23,7 +23,7 @@ from lirs.fixed.core import frame_beats
 from lirs.fixed.params import Params
 from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
-from lirs.program.build import program
+from lirs.program.build import program, step_bound
 from lirs.program.machine import Machine, descriptor_fields
 
 SOURCES = ["../sim/tb_post_frame.v", "post/post_frame.v", "post/post_seq.v", "post/table_walk.v",
@@ -128,14 +128,12 @@ def cycle_bound(fd, p, machine):
 
 def latency_bound(p, h=None, w=None):
     """cycle_bound of any frame of h lines of w pixels (default: any frame) at the parameters p: the
-    program executes at most 2500 + 1400 N_LINES instructions (the fixed part, then per candidate line
-    its setup; the Machine's most over many frames of this bench: 3350 at N_LINES = 1, 4602 at 2, 11621
-    at 8) and walks the table once per candidate line (at most N_LINES; at most MAX_RUNS runs, and
+    program executes at most step_bound(N_LINES) instructions and walks the table once per candidate line (at most N_LINES; at most MAX_RUNS runs, and
     ceil(w / 2) a line, on at most h rows), then sends the record. For the defaults (2048, 2048, 4096,
     2): 1.22 M cycles; the measured worst case is 285 926 (README, make bench)."""
     h, w = min(h or p.MAX_H, p.MAX_H), w or p.MAX_W
     runs = min(p.MAX_RUNS, h * ((w + 1) // 2))
-    return 84 * (2500 + 1400 * p.N_LINES) + p.N_LINES * pass_cycles(runs, h) + 34 * 8 + 100
+    return 84 * step_bound(p.N_LINES) + p.N_LINES * pass_cycles(runs, h) + 34 * 8 + 100
 
 
 class RecordSink:

@@ -13,7 +13,7 @@ from lirs.fixed.params import Params
 from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import __main__ as program_main
-from lirs.program.build import program
+from lirs.program.build import program, step_bound
 from lirs.program.compiler import CompileError, Compiler
 from lirs.program.machine import Machine, MachineError
 from lirs.program.randprog import random_listing
@@ -41,7 +41,7 @@ def test_generated_rtl_is_current():
 @pytest.mark.parametrize("p", PARAMS, ids=lambda p: f"{p.MAX_W}x{p.MAX_H}-{p.MAX_RUNS}-{p.N_LINES}")
 def test_records_equal_the_model(p):
     """Every field of every record, with the variables filled with noise before each frame (the RTL keeps
-    the last frame's values, so the program may rely on none of them)."""
+    the last frame's values, so the program may rely on none of them), within step_bound instructions."""
     events = random_frames(11, 60, p) + sum(fault_cases(p).values(), [])
     if p.MAX_W >= 200 and p.MAX_H >= 200:
         events += scene_frames("plate", (17.0, 200.5), (120,), 11) + scene_frames("key", (300.0,), (90,), 11)
@@ -49,7 +49,9 @@ def test_records_equal_the_model(p):
     fds = frames(events, p)
     for fd in fds:
         want = post_frame(fd, p)
+        m.steps = 0
         got = m.run_frame(fd, p)
+        assert m.steps <= step_bound(p.N_LINES), f"frame {fd.frame_id}: {m.steps} instructions"
         assert got == want.words, {k: (v, want.fields[k]) for k, v in unpack(got).items() if v != want.fields[k]}
         assert EVENT_ORDER.fullmatch(" ".join(m.events)), m.events
     assert len(fds) > 60

@@ -15,6 +15,14 @@ PROG_DEPTH = 512                 # program ROM words
 REGS_DEPTH = 1024                # register-file limbs
 
 
+def step_bound(n_lines):
+    """Instructions the program executes per frame at most: the fixed part, then per candidate line its
+    setup and direction (the Machine's most over the frames of tests/test_program.py, which checks it:
+    2890 at N_LINES = 1, 4570 at 2, 5402 at 3, 11965 at 8). The post-frame benches derive their
+    timeouts from it."""
+    return 2500 + 1400 * n_lines
+
+
 @lru_cache(maxsize=None)
 def program():
     return compile_listing(LISTING)

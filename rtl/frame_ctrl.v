@@ -9,57 +9,62 @@
 //
 // Banks alternate from frame to frame (line_table's allocator), so a SOF that cuts the open line
 // always cuts a line of bank ~ev_bank.
-module frame_ctrl #(
-    parameter MAX_W = 2048,
-    parameter MAX_H = 2048
-) (
-    input  wire                       clk,
-    input  wire                       rst,
-    input  wire [7:0]                 s_axis_video_tdata,
-    input  wire                       s_axis_video_tvalid,
-    output wire                       s_axis_video_tready,
-    input  wire                       s_axis_video_tuser,
-    input  wire                       s_axis_video_tlast,
-    input  wire [0:0]                 cfg_ctrl,
-    input  wire [7:0]                 cfg_threshold,
-    input  wire [15:0]                cfg_frame_h,
-    input  wire [23:0]                cfg_alpha,
-    input  wire [7:0]                 cfg_iter_limit,
-    input  wire [16:0]                cfg_eq_thr,
-    input  wire [16:0]                cfg_cs_thr,
-    input  wire [16:0]                cfg_iso_thr,
-    input  wire [31:0]                cfg_min_area,
-    input  wire [23:0]                cfg_ref_angle,
-    input  wire                       next_bank,   // bank the next frame gets
-    input  wire                       next_free,   // ... and it is free
-    output wire                       alloc,       // a SOF beat is accepted: next_bank is taken
-    output reg                        ev_sof,      // the beat opened a frame in bank ev_bank
-    output reg                        ev_bank,     // bank of the beat's frame
-    output reg                        ev_pix,      // the beat is the accepted pixel (ev_x, ev_y)
-    output reg                        ev_part,     // ... and a part pixel
-    output reg  [$clog2(MAX_W)-1:0]   ev_x,
-    output reg  [$clog2(MAX_H)-1:0]   ev_y,
-    output reg                        ev_eol,      // line ev_y (< MAX_H) ends with the beat
-    output reg                        ev_cut,      // before the beat, line ev_cut_y of bank ~ev_bank ended cut
-    output reg  [$clog2(MAX_H)-1:0]   ev_cut_y,
-    output reg  [1:0]                 ev_close,    // per bank: its frame closed with the beat
-    input  wire                       desc_sel,    // bank whose descriptor fields are output
-    output wire [15:0]                desc_frame_id,
-    output wire [15:0]                desc_flags,  // no_sof, bad_line, oversize, truncated
-    output wire [15:0]                desc_width,
-    output wire [15:0]                desc_height,
-    output wire [23:0]                desc_alpha,
-    output wire [7:0]                 desc_iter_limit,
-    output wire [16:0]                desc_eq_thr,
-    output wire [16:0]                desc_cs_thr,
-    output wire [16:0]                desc_iso_thr,
-    output wire [31:0]                desc_min_area,
-    output wire [23:0]                desc_ref_angle,
-    output wire                       in_frame,
-    output reg  [31:0]                dropped
-);
-    localparam XW = $clog2(MAX_W);
-    localparam YW = $clog2(MAX_H);
+module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
+                  s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha,
+                  cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle,
+                  next_bank, next_free, alloc, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol,
+                  ev_cut, ev_cut_y, ev_close, desc_sel, desc_frame_id, desc_flags, desc_width, desc_height,
+                  desc_alpha, desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area,
+                  desc_ref_angle, in_frame, dropped);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;  // unused here: lirs_widths.vh takes all three sizes
+`include "lirs_widths.vh"
+
+    input  wire          clk;
+    input  wire          rst;
+    input  wire [7:0]    s_axis_video_tdata;
+    input  wire          s_axis_video_tvalid;
+    output wire          s_axis_video_tready;
+    input  wire          s_axis_video_tuser;
+    input  wire          s_axis_video_tlast;
+    input  wire [0:0]    cfg_ctrl;
+    input  wire [7:0]    cfg_threshold;
+    input  wire [15:0]   cfg_frame_h;
+    input  wire [23:0]   cfg_alpha;
+    input  wire [7:0]    cfg_iter_limit;
+    input  wire [16:0]   cfg_eq_thr;
+    input  wire [16:0]   cfg_cs_thr;
+    input  wire [16:0]   cfg_iso_thr;
+    input  wire [31:0]   cfg_min_area;
+    input  wire [23:0]   cfg_ref_angle;
+    input  wire          next_bank;   // bank the next frame gets
+    input  wire          next_free;   // ... and it is free
+    output wire          alloc;       // a SOF beat is accepted: next_bank is taken
+    output reg           ev_sof;      // the beat opened a frame in bank ev_bank
+    output reg           ev_bank;     // bank of the beat's frame
+    output reg           ev_pix;      // the beat is the accepted pixel (ev_x, ev_y)
+    output reg           ev_part;     // ... and a part pixel
+    output reg  [XW-1:0] ev_x;
+    output reg  [YW-1:0] ev_y;
+    output reg           ev_eol;      // line ev_y (< MAX_H) ends with the beat
+    output reg           ev_cut;      // before the beat, line ev_cut_y of bank ~ev_bank ended cut
+    output reg  [YW-1:0] ev_cut_y;
+    output reg  [1:0]    ev_close;    // per bank: its frame closed with the beat
+    input  wire          desc_sel;    // bank whose descriptor fields are output
+    output wire [15:0]   desc_frame_id;
+    output wire [15:0]   desc_flags;  // no_sof, bad_line, oversize, truncated
+    output wire [15:0]   desc_width;
+    output wire [15:0]   desc_height;
+    output wire [23:0]   desc_alpha;
+    output wire [7:0]    desc_iter_limit;
+    output wire [16:0]   desc_eq_thr;
+    output wire [16:0]   desc_cs_thr;
+    output wire [16:0]   desc_iso_thr;
+    output wire [31:0]   desc_min_area;
+    output wire [23:0]   desc_ref_angle;
+    output wire          in_frame;
+    output reg  [31:0]   dropped;
     localparam WC = $clog2(MAX_W + 1);           // x and y clamped at MAX_W, MAX_H
     localparam HC = $clog2(MAX_H + 1);
     localparam [WC-1:0] W_MAX = MAX_W[WC-1:0];
@@ -84,12 +89,12 @@ module frame_ctrl #(
     assign s_axis_video_tready = ~rst & (~s_axis_video_tuser | next_free);
     assign alloc = beat & s_axis_video_tuser;
 
-    reg        a_v, a_user, a_last, a_bank, a_pol, a_fh_nz, a_fh_one, a_fh_two;
+    reg        a_v, a_sof, a_last, a_bank, a_pol, a_fh_nz, a_fh_one, a_fh_two;
     reg [7:0]  a_data, a_thr;
     reg [15:0] a_fh_m2;
     always @(posedge clk) begin
         a_v      <= beat;                    // no beat is accepted during reset
-        a_user   <= s_axis_video_tuser;
+        a_sof    <= alloc;                   // an accepted SOF: one flip-flop for its many loads
         a_last   <= s_axis_video_tlast;
         a_data   <= s_axis_video_tdata;
         a_bank   <= next_bank;
@@ -133,8 +138,8 @@ module frame_ctrl #(
     reg          pol;
 
     // The beat as pixel (x, y) of its frame; a SOF beat is pixel (0, 0) under the new registers.
-    wire          sof     = a_v & a_user;
-    wire          pix     = a_v & (open | a_user);
+    wire          sof     = a_sof;
+    wire          pix     = sof | (a_v & open);
     wire          eol     = pix & a_last;
     wire          cur     = sof ? a_bank : bank;
     wire          line0   = sof | y_z;
@@ -147,8 +152,9 @@ module frame_ctrl #(
     wire [HC-1:0] yc_inc  = y_full ? yc : yc + 1'b1;
     // the line length x + 1 (saturating) equals line 0's
     wire          len_ok  = wref_max ? (x[15:1] == 15'h7FFF) : (x == wref_m1);
-    wire [7:0]    thr_cur = sof ? a_thr : thr;
-    wire          pol_cur = sof ? a_pol : pol;
+    // binarize under the frame's registers, or the new ones for a SOF (two comparators: the choice
+    // comes after the carry chains)
+    wire          part    = sof ? (a_data >= a_thr) ^ a_pol : (a_data >= thr) ^ pol;
     wire          bad_cur   = (~sof & bad) | (eol & ~line0 & ~len_ok);
     wire          over_cur  = ~sof & (over | x_full | y_full);
     wire          nosof_cur = sof ? pend_nosof : nosof;
@@ -194,6 +200,23 @@ module frame_ctrl #(
         end
     end
 
+    // The counters step with every pixel of a frame. They need no reset: until a SOF opens a frame
+    // (open is reset) no pixel reads them, and the SOF loads them.
+    always @(posedge clk)
+        if (pix) begin
+            if (eol) begin
+                x  <= 16'd0;
+                xc <= {WC{1'b0}};
+            end else begin
+                x  <= sof ? 16'd1 : x_inc;
+                xc <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
+            end
+            if (eol | sof) begin                                // a SOF beat is line 0 (line 1 after it if eol)
+                y  <= sof ? {15'd0, eol} : y_inc;
+                yc <= sof ? {{(HC - 1){1'b0}}, eol} : yc_inc;
+            end
+        end
+
     always @(posedge clk) begin
         if (rst) begin
             open       <= 1'b0;
@@ -222,21 +245,13 @@ module frame_ctrl #(
                 y_z   <= line0 & ~eol;
                 if (eol) begin
                     last <= sof ? a_fh_two : (y == fh_m2);     // line y + 1 is line FRAME_H - 1
-                    x  <= 16'd0;
-                    xc <= {WC{1'b0}};
                     if (line0) begin
                         wref_m1  <= sof ? 16'd0 : x;
                         wref_max <= ~sof & (x[15:1] == 15'h7FFF);
                         lim      <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
                     end
-                end else begin
-                    if (sof) last <= a_fh_one;
-                    x  <= sof ? 16'd1 : x_inc;
-                    xc <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
-                end
-                if (eol | sof) begin                            // a SOF beat is line 0 (line 1 after it if eol)
-                    y  <= sof ? {15'd0, eol} : y_inc;
-                    yc <= sof ? {{(HC - 1){1'b0}}, eol} : yc_inc;
+                end else if (sof) begin
+                    last <= a_fh_one;
                 end
             end
         end
@@ -253,7 +268,7 @@ module frame_ctrl #(
         end else begin
             ev_sof   <= sof;
             ev_pix   <= pix & accept;
-            ev_part  <= pix & accept & ((a_data >= thr_cur) ^ pol_cur);
+            ev_part  <= pix & accept & part;
             ev_eol   <= eol & (sof | ~y_full);
             ev_cut   <= cut & ~y_full;
             ev_close <= {(close_sof & bank) | (close_eol & cur), (close_sof & ~bank) | (close_eol & ~cur)};

@@ -11,38 +11,37 @@
 // -> held by the post-frame stage (desc accepted) -> free (rd_release). Descriptors are issued in
 // frame order. The read port addresses the bank of the descriptor accepted most recently (also in
 // the cycle of the accept); its data follows two cycles after the address (sdp_ram's data register).
-module line_table #(
-    parameter MAX_W    = 2048,
-    parameter MAX_H    = 2048,
-    parameter MAX_RUNS = 4096
-) (
-    input  wire                          clk,
-    input  wire                          rst,
-    input  wire                          ev_sof,
-    input  wire                          ev_bank,
-    input  wire                          ev_pix,
-    input  wire                          ev_part,
-    input  wire [$clog2(MAX_W)-1:0]      ev_x,
-    input  wire [$clog2(MAX_H)-1:0]      ev_y,
-    input  wire                          ev_eol,
-    input  wire                          ev_cut,
-    input  wire [$clog2(MAX_H)-1:0]      ev_cut_y,
-    input  wire                          alloc,        // a frame takes next_bank
-    output reg                           next_bank,
-    output wire                          next_free,
-    input  wire [1:0]                    ev_close,     // per bank: its frame closed with this event
-    output wire                          desc_valid,
-    input  wire                          desc_ready,
-    output reg                           desc_bank,
-    output wire [$clog2(MAX_RUNS+1)-1:0] desc_n_runs,
-    output wire                          desc_full,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
-    output wire [$clog2(MAX_H)+2*$clog2(MAX_W)-1:0] rd_data,
-    input  wire                          rd_release    // the post-frame stage is done with its bank
-);
-    localparam XW = $clog2(MAX_W);
-    localparam YW = $clog2(MAX_H);
-    localparam RW = $clog2(MAX_RUNS + 1);
+module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_cut, ev_cut_y, alloc,
+                  next_bank, next_free, ev_close, desc_valid, desc_ready, desc_bank, desc_n_runs,
+                  desc_full, rd_addr, rd_data, rd_release);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;
+`include "lirs_widths.vh"
+
+    input  wire               clk;
+    input  wire               rst;
+    input  wire               ev_sof;
+    input  wire               ev_bank;
+    input  wire               ev_pix;
+    input  wire               ev_part;
+    input  wire [XW-1:0]      ev_x;
+    input  wire [YW-1:0]      ev_y;
+    input  wire               ev_eol;
+    input  wire               ev_cut;
+    input  wire [YW-1:0]      ev_cut_y;
+    input  wire               alloc;       // a frame takes next_bank
+    output reg                next_bank;
+    output wire               next_free;
+    input  wire [1:0]         ev_close;    // per bank: its frame closed with this event
+    output wire               desc_valid;
+    input  wire               desc_ready;
+    output reg                desc_bank;
+    output wire [RW-1:0]      desc_n_runs;
+    output wire               desc_full;
+    input  wire [RW-1:0]      rd_addr;
+    output wire [YW+2*XW-1:0] rd_data;
+    input  wire               rd_release;  // the post-frame stage is done with its bank
     localparam AW = $clog2(MAX_RUNS);                     // run-table address
     localparam [RW-1:0] LAST = MAX_RUNS[RW-1:0] - 1'b1;  // index of the last run that fits
 
@@ -73,6 +72,10 @@ module line_table #(
     wire [1:0] busy_n   = (busy | ({1'b0, alloc} << next_bank)) & ~released;
     wire       nbank_n  = alloc ? ~next_bank : next_bank;
     reg        free_r;                                    // ~busy[next_bank], registered: it gates tready
+    // ~busy_n[nbank_n] with alloc last (it comes from the input handshake): the bank after the one
+    // alloc takes, or the same one
+    wire       free_same  = ~busy[next_bank] | released[next_bank];
+    wire       free_other = ~busy[~next_bank] | released[~next_bank];
     assign next_free  = free_r;
     assign desc_valid = ready[desc_bank];
     always @(posedge clk) begin
@@ -87,7 +90,7 @@ module line_table #(
             post_bank <= 1'b0;
         end else begin
             busy   <= busy_n;
-            free_r <= ~busy_n[nbank_n];
+            free_r <= alloc ? free_other : free_same;
             closing <= ev_close;                          // the frame's last writes: this table's stage 2,
             closed  <= closing;                           // moment_acc's snapshot a cycle later
             ready  <= (ready | closed) & ~({1'b0, accept} << desc_bank);

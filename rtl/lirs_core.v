@@ -38,9 +38,7 @@ module lirs_core #(
     input  wire        m_axis_rec_tready,
     output wire        m_axis_rec_tlast
 );
-    localparam XW = $clog2(MAX_W);
-    localparam YW = $clog2(MAX_H);
-    localparam RW = $clog2(MAX_RUNS + 1);
+`include "lirs_widths.vh"
 
     wire [0:0]  cfg_ctrl;
     wire [7:0]  cfg_threshold, cfg_iter_limit;

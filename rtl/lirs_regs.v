@@ -45,9 +45,7 @@ module lirs_regs #(
     input  wire        in_frame,
     input  wire        busy
 );
-    localparam XW      = $clog2(MAX_W);
-    localparam YW      = $clog2(MAX_H);
-    localparam RW      = $clog2(MAX_RUNS + 1);
+`include "lirs_widths.vh"
     localparam VERSION = `LIRS_LAYOUT_VERSION;
     localparam [31:0] CONFIG = {VERSION[7:0], 4'd0, N_LINES[3:0], 3'd0, RW[4:0], YW[3:0], XW[3:0]};
 

@@ -4,65 +4,70 @@
 // The streaming stage (SPEC 3): frame_ctrl (with binarize) -> moment_acc and line_table.
 // Hands each closed frame to the post-frame stage as a descriptor (valid/ready, held stable while
 // not accepted) and serves the descriptor's bank of the line table on its read port.
-module lirs_stream #(
-    parameter MAX_W    = 2048,
-    parameter MAX_H    = 2048,
-    parameter MAX_RUNS = 4096
-) (
-    input  wire                          clk,
-    input  wire                          rst,
-    input  wire [7:0]                    s_axis_video_tdata,
-    input  wire                          s_axis_video_tvalid,
-    output wire                          s_axis_video_tready,
-    input  wire                          s_axis_video_tuser,
-    input  wire                          s_axis_video_tlast,
-    input  wire [0:0]                    cfg_ctrl,
-    input  wire [7:0]                    cfg_threshold,
-    input  wire [15:0]                   cfg_frame_h,
-    input  wire [23:0]                   cfg_alpha,
-    input  wire [7:0]                    cfg_iter_limit,
-    input  wire [16:0]                   cfg_eq_thr,
-    input  wire [16:0]                   cfg_cs_thr,
-    input  wire [16:0]                   cfg_iso_thr,
-    input  wire [31:0]                   cfg_min_area,
-    input  wire [23:0]                   cfg_ref_angle,
-    output wire                          desc_valid,
-    input  wire                          desc_ready,
-    output wire                          desc_bank,
-    output wire [15:0]                   desc_frame_id,
-    output wire [15:0]                   desc_flags,
-    output wire [15:0]                   desc_width,
-    output wire [15:0]                   desc_height,
-    output wire [$clog2(MAX_RUNS+1)-1:0] desc_n_runs,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H):0]     desc_m00,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H):0]   desc_m10,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*2:0]   desc_m01,
-    output wire [$clog2(MAX_W)*3+$clog2(MAX_H):0]   desc_m20,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*2:0] desc_m11,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*3:0]   desc_m02,
-    output wire [$clog2(MAX_W)*4+$clog2(MAX_H):0]   desc_m30,
-    output wire [$clog2(MAX_W)*3+$clog2(MAX_H)*2:0] desc_m21,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*3:0] desc_m12,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*4:0]   desc_m03,
-    output wire [$clog2(MAX_W)-1:0]      desc_xmin,
-    output wire [$clog2(MAX_W)-1:0]      desc_xmax,
-    output wire [$clog2(MAX_H)-1:0]      desc_ymin,
-    output wire [$clog2(MAX_H)-1:0]      desc_ymax,
-    output wire [23:0]                   desc_alpha,
-    output wire [7:0]                    desc_iter_limit,
-    output wire [16:0]                   desc_eq_thr,
-    output wire [16:0]                   desc_cs_thr,
-    output wire [16:0]                   desc_iso_thr,
-    output wire [31:0]                   desc_min_area,
-    output wire [23:0]                   desc_ref_angle,
-    input  wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
-    output wire [$clog2(MAX_H)+2*$clog2(MAX_W)-1:0] rd_data,
-    input  wire                          rd_release,
-    output wire                          in_frame,
-    output wire [31:0]                   dropped
-);
-    localparam XW = $clog2(MAX_W);
-    localparam YW = $clog2(MAX_H);
+module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
+                   s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha,
+                   cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle,
+                   desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags, desc_width, desc_height,
+                   desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30,
+                   desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, desc_alpha,
+                   desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area, desc_ref_angle,
+                   rd_addr, rd_data, rd_release, in_frame, dropped);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;
+`include "lirs_widths.vh"
+
+    input  wire               clk;
+    input  wire               rst;
+    input  wire [7:0]         s_axis_video_tdata;
+    input  wire               s_axis_video_tvalid;
+    output wire               s_axis_video_tready;
+    input  wire               s_axis_video_tuser;
+    input  wire               s_axis_video_tlast;
+    input  wire [0:0]         cfg_ctrl;
+    input  wire [7:0]         cfg_threshold;
+    input  wire [15:0]        cfg_frame_h;
+    input  wire [23:0]        cfg_alpha;
+    input  wire [7:0]         cfg_iter_limit;
+    input  wire [16:0]        cfg_eq_thr;
+    input  wire [16:0]        cfg_cs_thr;
+    input  wire [16:0]        cfg_iso_thr;
+    input  wire [31:0]        cfg_min_area;
+    input  wire [23:0]        cfg_ref_angle;
+    output wire               desc_valid;
+    input  wire               desc_ready;
+    output wire               desc_bank;
+    output wire [15:0]        desc_frame_id;
+    output wire [15:0]        desc_flags;
+    output wire [15:0]        desc_width;
+    output wire [15:0]        desc_height;
+    output wire [RW-1:0]      desc_n_runs;
+    output wire [MW00-1:0]    desc_m00;
+    output wire [MW10-1:0]    desc_m10;
+    output wire [MW01-1:0]    desc_m01;
+    output wire [MW20-1:0]    desc_m20;
+    output wire [MW11-1:0]    desc_m11;
+    output wire [MW02-1:0]    desc_m02;
+    output wire [MW30-1:0]    desc_m30;
+    output wire [MW21-1:0]    desc_m21;
+    output wire [MW12-1:0]    desc_m12;
+    output wire [MW03-1:0]    desc_m03;
+    output wire [XW-1:0]      desc_xmin;
+    output wire [XW-1:0]      desc_xmax;
+    output wire [YW-1:0]      desc_ymin;
+    output wire [YW-1:0]      desc_ymax;
+    output wire [23:0]        desc_alpha;
+    output wire [7:0]         desc_iter_limit;
+    output wire [16:0]        desc_eq_thr;
+    output wire [16:0]        desc_cs_thr;
+    output wire [16:0]        desc_iso_thr;
+    output wire [31:0]        desc_min_area;
+    output wire [23:0]        desc_ref_angle;
+    input  wire [RW-1:0]      rd_addr;
+    output wire [YW+2*XW-1:0] rd_data;
+    input  wire               rd_release;
+    output wire               in_frame;
+    output wire [31:0]        dropped;
 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_check ();
 

@@ -9,40 +9,38 @@
 // SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain of at most MW(p,q)
 // bits, and makes a frame's moments final three cycles after its last pixel, so a line end or a frame
 // end costs nothing. The accumulators restart at each SOF; each bank keeps a snapshot of its frame's.
-module moment_acc #(
-    parameter MAX_W = 2048,
-    parameter MAX_H = 2048
-) (
-    input  wire                     clk,
-    input  wire                     rst,
-    input  wire                     ev_sof,
-    input  wire                     ev_bank,
-    input  wire                     ev_pix,
-    input  wire                     ev_part,
-    input  wire [$clog2(MAX_W)-1:0] ev_x,
-    input  wire [$clog2(MAX_H)-1:0] ev_y,
-    input  wire                     ev_eol,
-    input  wire                     desc_sel,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H):0]     desc_m00,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H):0]   desc_m10,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*2:0]   desc_m01,
-    output wire [$clog2(MAX_W)*3+$clog2(MAX_H):0]   desc_m20,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*2:0] desc_m11,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*3:0]   desc_m02,
-    output wire [$clog2(MAX_W)*4+$clog2(MAX_H):0]   desc_m30,
-    output wire [$clog2(MAX_W)*3+$clog2(MAX_H)*2:0] desc_m21,
-    output wire [$clog2(MAX_W)*2+$clog2(MAX_H)*3:0] desc_m12,
-    output wire [$clog2(MAX_W)+$clog2(MAX_H)*4:0]   desc_m03,
-    output wire [$clog2(MAX_W)-1:0] desc_xmin,
-    output wire [$clog2(MAX_W)-1:0] desc_xmax,
-    output wire [$clog2(MAX_H)-1:0] desc_ymin,
-    output wire [$clog2(MAX_H)-1:0] desc_ymax
-);
-    localparam XW = $clog2(MAX_W);
-    localparam YW = $clog2(MAX_H);
-    localparam MW00 = XW + YW + 1, MW10 = 2 * XW + YW + 1, MW20 = 3 * XW + YW + 1, MW30 = 4 * XW + YW + 1;
-    localparam MW01 = XW + 2 * YW + 1, MW11 = 2 * XW + 2 * YW + 1, MW21 = 3 * XW + 2 * YW + 1;
-    localparam MW02 = XW + 3 * YW + 1, MW12 = 2 * XW + 3 * YW + 1, MW03 = XW + 4 * YW + 1;
+module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, desc_sel, desc_m00,
+                  desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03,
+                  desc_xmin, desc_xmax, desc_ymin, desc_ymax);
+    parameter MAX_W    = 2048;
+    parameter MAX_H    = 2048;
+    parameter MAX_RUNS = 4096;  // unused here: lirs_widths.vh takes all three sizes
+`include "lirs_widths.vh"
+
+    input  wire            clk;
+    input  wire            rst;
+    input  wire            ev_sof;
+    input  wire            ev_bank;
+    input  wire            ev_pix;
+    input  wire            ev_part;
+    input  wire [XW-1:0]   ev_x;
+    input  wire [YW-1:0]   ev_y;
+    input  wire            ev_eol;
+    input  wire            desc_sel;
+    output wire [MW00-1:0] desc_m00;
+    output wire [MW10-1:0] desc_m10;
+    output wire [MW01-1:0] desc_m01;
+    output wire [MW20-1:0] desc_m20;
+    output wire [MW11-1:0] desc_m11;
+    output wire [MW02-1:0] desc_m02;
+    output wire [MW30-1:0] desc_m30;
+    output wire [MW21-1:0] desc_m21;
+    output wire [MW12-1:0] desc_m12;
+    output wire [MW03-1:0] desc_m03;
+    output wire [XW-1:0]   desc_xmin;
+    output wire [XW-1:0]   desc_xmax;
+    output wire [YW-1:0]   desc_ymin;
+    output wire [YW-1:0]   desc_ymax;
 
     // Terms of the current line: y^2 += 2y+1, 2y+1 += 2; y^3 += 3y^2+3y+1, 3y^2+3y+1 += 6y+6,
     // 6y+6 += 6, stepped at each line end. Terms of the current pixel: x^2 and x^3 in the same way,
@@ -98,8 +96,7 @@ module moment_acc #(
 
     // Stage 1 registers the pixel's terms and its bank; stage 2 adds them to the bank's accumulators
     // and bounding box. Each term fits its moment's width.
-    reg [1:0]          t_clr, t_hit;
-    reg                t_part;
+    reg                t_clr, t_hit, t_bank;      // one flip-flop each, no gate before the adders' enables
     reg [XW-1:0]       t_x;
     reg [YW-1:0]       t_y;
     reg [2*XW-1:0]     t_x2;
@@ -111,13 +108,13 @@ module moment_acc #(
     reg [3*YW-1:0]     t_y3;
     always @(posedge clk) begin
         if (rst) begin
-            t_clr <= 2'b00;
-            t_hit <= 2'b00;
+            t_clr <= 1'b0;
+            t_hit <= 1'b0;
         end else begin
-            t_clr <= {ev_sof & ev_bank, ev_sof & ~ev_bank};
-            t_hit <= {ev_part & ev_bank, ev_part & ~ev_bank};
+            t_clr <= ev_sof;
+            t_hit <= ev_part;
         end
-        t_part <= ev_part;
+        t_bank <= ev_bank;
         t_x    <= ev_x;
         t_y    <= ev_y;
         t_x2   <= x2;
@@ -143,18 +140,17 @@ module moment_acc #(
     reg [MW02-1:0] a02;
     reg [MW12-1:0] a12;
     reg [MW03-1:0] a03;
-    wire           clr = |t_clr, hit = |t_hit;
     reg [1:0]      upd;                                // the bank whose frame the last pixel updated
     always @(posedge clk) begin
-        upd <= rst ? 2'b00 : t_clr | t_hit;
+        upd <= rst ? 2'b00 : {t_bank, ~t_bank} & {2{t_clr | t_hit}};
         // a SOF is pixel (0, 0), whose only nonzero term is x^0 y^0 = 1
-        if (clr) begin
-            a00 <= {{(MW00 - 1){1'b0}}, t_part};
+        if (t_clr) begin
+            a00 <= {{(MW00 - 1){1'b0}}, t_hit};
             a10 <= 0; a20 <= 0; a30 <= 0;
             a01 <= 0; a11 <= 0; a21 <= 0;
             a02 <= 0; a12 <= 0;
             a03 <= 0;
-        end else if (hit) begin
+        end else if (t_hit) begin
             a00 <= a00 + 1'b1;
             a10 <= a10 + {{(MW10 - XW){1'b0}}, t_x};
             a20 <= a20 + {{(MW20 - 2 * XW){1'b0}}, t_x2};
@@ -172,15 +168,15 @@ module moment_acc #(
     reg          a_any;
     reg [XW-1:0] a_xmin, a_xmax;
     reg [YW-1:0] a_ymin, a_ymax;
-    wire         first = ~a_any | clr;
+    wire         first = ~a_any | t_clr;
     always @(posedge clk) begin
-        if (hit) begin
+        if (t_hit) begin
             a_any <= 1'b1;
             if (first || t_x < a_xmin) a_xmin <= t_x;
             if (first || t_x > a_xmax) a_xmax <= t_x;
             if (first) a_ymin <= t_y;
             a_ymax <= t_y;
-        end else if (clr) begin
+        end else if (t_clr) begin
             a_any <= 1'b0;
         end
     end

@@ -118,17 +118,24 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         dflat[16*PIN_DESC_M12 +: MW12]     = desc_m12;
         dflat[16*PIN_DESC_M03 +: MW03]     = desc_m03;
     end
-    reg  [5:0]  in_a;                                   // the address, then its decode, then the limb
-    reg  [63:0] in_sel;
-    reg  [15:0] in_or;
-    integer     l, k;                                   // one loop variable per always block
+    // three registered steps, each two logic levels: the address decoded (the descriptor has 64 limbs
+    // at most), the selected limb of each group of 8, the limb
+    reg  [63:0]  in_sel;
+    reg  [127:0] in_grp, in_grp_n;
+    reg  [15:0]  in_or;
+    integer      l, g, k;                               // one loop variable per always block
+    always @* begin
+        in_grp_n = 128'd0;
+        for (l = 0; l < 64; l = l + 1)
+            in_grp_n[16*(l/8) +: 16] = in_grp_n[16*(l/8) +: 16] | (dq[16*l +: 16] & {16{in_sel[l]}});
+    end
     always @* begin
         in_or = 16'd0;
-        for (l = 0; l < 64; l = l + 1) in_or = in_or | (dq[16*l +: 16] & {16{in_sel[l]}});
+        for (g = 0; g < 8; g = g + 1) in_or = in_or | in_grp[16*g +: 16];
     end
     always @(posedge clk) begin
-        in_a <= in_addr[5:0];                           // (the descriptor has 64 limbs at most)
-        for (k = 0; k < 64; k = k + 1) in_sel[k] <= (in_a == k[5:0]);
+        for (k = 0; k < 64; k = k + 1) in_sel[k] <= (in_addr[5:0] == k[5:0]);
+        in_grp  <= in_grp_n;
         in_data <= in_or;
     end
 

@@ -61,7 +61,7 @@ module post_seq #(
     reg  [2:0]     nm1, nam1, nbm1;                    // the counts - 1 (as encoded)
     reg            f_sa, f_sb, f_rs;
     reg  [9:0]     base_a;                             // f_a, + idx when indexed
-    reg            c_sub, c_mul, c_shift, c_blen, c_logic, c_or;   // the ALU's result, decoded
+    reg            c_sub, c_mul, c_shift, c_blen, c_logic, c_or;   // the operation, decoded (ALU, slots)
     reg  [9:0]     idx;
 
     localparam [2:0] S_FETCH = 3'd0, S_DECODE = 3'd1, S_ISSUE = 3'd2, S_COUNT = 3'd3, S_EVENT = 3'd4, S_PRE = 3'd5;
@@ -79,6 +79,9 @@ module post_seq #(
     function [9:0] at(input [9:0] base, input signed [5:0] off);   // front of the register file)
         at = base + {{4{off[5]}}, off};
     endfunction
+    reg               a_down;                          // port A steps down the limbs (BITLEN), else up
+    wire signed [5:0] oa_step = oa + $signed({{5{a_down}}, 1'b1});  // one flip-flop into the carry chain
+    wire [9:0]        aa_step = aa + {{9{a_down}}, 1'b1};
     reg  [2:0]        pairs;                           // MUL: products left in the column after this one
     reg               more;                            // pairs != 0
     reg               col;                             // MUL: the column's correction-and-write slot
@@ -112,18 +115,17 @@ module post_seq #(
     // last column's own reads), counted along the columns
     reg  [9:0]        f_am, f_am1, cor_a, cn_a, cor_b, cn_b;
     reg  [9:0]        f_aq, sh_a;                      // SHIFT: the first A address, base_a + q
+    wire signed [5:0] f_q = q_of($signed({{2{f_b[9]}}, f_b}) >>> 4);   // SHIFT by a constant: its limb offset
     // the slot issued this cycle
     wire       issuing   = (state == S_ISSUE);
-    wire       last_slot = (op == O_MUL) ? (col && j == {1'b0, nm1}) :
-                           (op == O_SHIFT) ? (!pre && j == n1) :
-                           (op == O_BITLEN) ? (j == {1'b0, nam1}) :
-                           (op == O_IDX) ? 1'b1 : (j == {1'b0, nm1});
+    reg  [3:0] j_end;                                  // j of the last slot (MUL: of the last column)
+    wire       last_slot = (j == j_end) && (c_mul ? col : c_shift ? !pre : 1'b1);
     wire       in_a   = (oa >= 0) && (oa < sna);       // the A limb exists (else 0 below, the sign above)
     wire       in_b   = (ob >= 0) && (ob < snb);
     wire       reads_a = (op != O_IN);
     wire       lanes  = (op == O_ADD) || (op == O_SUB) || (op == O_AND) || (op == O_OR) || (op == O_CMP);
-    wire       s_res  = (op == O_MUL) ? col : (op == O_SHIFT) ? (!pre && j != 4'd0) :
-                        (op == O_BITLEN) ? last_slot : lanes;
+    wire       s_res  = c_mul ? col : c_shift ? (!pre && j != 4'd0) :
+                        c_blen ? last_slot : lanes;
     wire       s_out  = (op == O_OUT);
     wire       s_idx  = (op == O_IDX);
     wire       s_in   = (op == O_IN);
@@ -133,14 +135,14 @@ module post_seq #(
                T_TB = 8, TW = 25;
     wire [TW-1:0] t_in = {issuing,                                       // valid
                           s_res, (s_res && op != O_CMP) || s_in, s_out, s_idx,   // result limb, write, output, idx
-                          (op == O_SHIFT) ? (j == 4'd1) : (op == O_BITLEN) ? 1'b1 : (j == 4'd0),  // first result
-                          last_slot, op == O_MUL && !col, op == O_MUL && col,
+                          c_shift ? (j == 4'd1) : c_blen ? 1'b1 : (j == 4'd0),  // first result
+                          last_slot, c_mul && !col, c_mul && col,
                           f_sb && in_a, f_sa && in_b,                    // MUL's corrections by a and by b
-                          op == O_SHIFT && pre,                          // SHIFT's top-limb slot
+                          c_shift && pre,                                // SHIFT's top-limb slot
                           reads_a && oa < 0, reads_a && oa >= sna,       // A limb below 0 / above the top
                           lanes && !in_b,                                // B limb above the top
                           reads_a && oa == $signed({3'd0, nam1}), ob == $signed({3'd0, nbm1}),  // top limbs
-                          (op == O_SHIFT) ? j - 4'd1 : (op == O_BITLEN) ? 4'd0 : j, oa[3:0]};
+                          c_shift ? j - 4'd1 : c_blen ? 4'd0 : j, oa[3:0]};
     assign in_addr = aa;
 
     // ---------------------------------------------------------------- register file
@@ -312,8 +314,9 @@ module post_seq #(
                     state  <= S_PRE;
                 end
                 S_PRE: begin                                 // the addresses without the index
+                    j_end   <= (op == O_IDX) ? 4'd0 : c_shift ? n1 : c_blen ? {1'b0, nam1} : {1'b0, nm1};
                     a_first <= (c_shift || c_blen) ? f_an : f_a;
-                    f_aq    <= at(f_a, q_of($signed({{2{f_b[9]}}, f_b}) >>> 4));
+                    f_aq    <= at(f_a, f_q);
                     f_am    <= f_a + {7'h7f, ~nbm1};
                     f_am1   <= f_a - {7'd0, nbm1};
                     cor_b   <= f_b + {7'h7f, ~nam1};
@@ -326,6 +329,7 @@ module post_seq #(
                     j     <= 4'd0;
                     col   <= 1'b0;
                     pre   <= (op == O_SHIFT);
+                    a_down <= (op == O_BITLEN);
                     pairs <= 3'd0;                     // MUL column 0: the one product a_0 b_0
                     more  <= 1'b0;
                     m_lo  <= 4'd0;
@@ -363,11 +367,12 @@ module post_seq #(
                         endcase
                 end
                 S_ISSUE: begin
-                    case (op)
-                        O_MUL: if (!col && more) begin               // the column's next product
+                    // decoded flags, not op: they spare the slot's enables a comparison
+                    if (c_mul) begin
+                        if (!col && more) begin               // the column's next product
                             pairs <= pairs - 3'd1;
                             more  <= (pairs != 3'd1);
-                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
+                            {oa, aa} <= {oa_step, aa_step};
                             {ob, ab} <= {ob - 6'sd1, ab - 10'd1};
                         end else if (!col) begin                     // its corrections and limb k
                             col <= 1'b1;
@@ -394,28 +399,19 @@ module post_seq #(
                             {cor_a, cn_a} <= {cn_a, cn_a + 10'd1};
                             {cor_b, cn_b} <= {cn_b, cn_b + 10'd1};
                         end
-                        O_SHIFT: if (pre) begin
-                            pre <= 1'b0;
-                            oa  <= q_of($signed({{2{f_b[9]}}, f_b}) >>> 4);
-                            aa  <= sh_a;
-                            if (f_rs) begin                          // the count: cq_a, five cycles on
-                                wait_n <= 4'd4;
-                                state  <= S_COUNT;
-                            end
-                        end else begin
-                            j  <= j + 4'd1;
-                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
+                    end else if (c_shift && pre) begin
+                        pre <= 1'b0;
+                        oa  <= f_q;
+                        aa  <= sh_a;
+                        if (f_rs) begin                              // the count: cq_a, five cycles on
+                            wait_n <= 4'd4;
+                            state  <= S_COUNT;
                         end
-                        O_BITLEN: begin
-                            j  <= j + 4'd1;
-                            {oa, aa} <= {oa - 6'sd1, aa - 10'd1};
-                        end
-                        default: begin
-                            j  <= j + 4'd1;
-                            {oa, aa} <= {oa + 6'sd1, aa + 10'd1};
-                            {ob, ab} <= {ob + 6'sd1, ab + 10'd1};
-                        end
-                    endcase
+                    end else begin                                   // the next limb
+                        j  <= j + 4'd1;
+                        {oa, aa} <= {oa_step, aa_step};
+                        if (!c_shift && !c_blen) {ob, ab} <= {ob + 6'sd1, ab + 10'd1};
+                    end
                     if (last_slot) begin                            // fetch the next one meanwhile
                         busy_n <= DRAIN;
                         fetch(pc + 1'b1);

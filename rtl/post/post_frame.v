@@ -64,7 +64,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     output wire              m_axis_rec_tvalid;
     input  wire              m_axis_rec_tready;
     output wire              m_axis_rec_tlast;
-    output wire              busy;
+    output reg               busy;
 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) u_check ();
     localparam [3:0] LINES = N_LINES[3:0];
@@ -172,8 +172,9 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         .m_axis_tdata(m_axis_rec_tdata), .m_axis_tvalid(m_axis_rec_tvalid), .m_axis_tready(m_axis_rec_tready),
         .m_axis_tlast(m_axis_rec_tlast));
 
-    // busy unless the engine waits for a frame and no record waits or leaves
-    assign busy = !(ev_valid && ev_code == E_TAKE && !desc_valid) || pack_busy;
+    // busy unless the engine waits for a frame and no record waits or leaves (registered: STATUS reads
+    // it a cycle late, and the AXI4-Lite read path starts at a flip-flop)
+    always @(posedge clk) busy <= !(ev_valid && ev_code == E_TAKE && !desc_valid) || pack_busy;
     wire unused = &{1'b0, in_addr[9:6]};
 endmodule
 `default_nettype wire

@@ -228,9 +228,13 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
     task read_run(input side_b);
         begin
             rd_b   <= side_b;
-            wait_n <= 2'd2;
+            wait_n <= 2'd3;
         end
     endtask
+    // the run read, registered here once more (three cycles after the address): the bank multiplexer
+    // behind the block RAMs gets a clock of its own
+    reg  [YW+2*XW-1:0] rd_q;
+    always @(posedge clk) rd_q <= rd_data;
 
     // q (three limbs) held to [-1, 2^XW]
     reg  signed [CW-1:0] res_q;                    // the result as a q (three limbs), held to [-1, 2^XW]
@@ -283,7 +287,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
             W_AREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
             else if (a_end) st <= W_FINISH;
             else begin
-                {ay, axb, axa} <= rd_data;
+                {ay, axb, axa} <= rd_q;
                 pa   <= pa + 1'b1;
                 step <= 3'd0;
                 st   <= W_DDA;
@@ -385,9 +389,9 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
             end
             W_BREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
             else begin
-                by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_data[2*XW +: YW]});
-                bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_data[XW +: XW]});
-                bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_data[0 +: XW]});
+                by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_q[2*XW +: YW]});
+                bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[XW +: XW]});
+                bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[0 +: XW]});
                 b_v <= 1'b1;
                 pb  <= pb - 1'b1;
                 pbm <= pbm - 1'b1;

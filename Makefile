@@ -31,7 +31,7 @@ test: $(STAMP)
 	$(HDL_ENV) LIRS_SIM_LEVEL=quick $(BIN)/pytest -q -n $(JOBS) tests sim
 
 sim: $(STAMP)
-	$(HDL_ENV) LIRS_SIM_LEVEL=full $(BIN)/pytest -q -n $(JOBS) sim
+	$(HDL_ENV) LIRS_SIM_LEVEL=full $(BIN)/pytest -q -n $(JOBS) --timeout 2700 sim
 
 csim: $(STAMP)
 	rm -rf $(BUILD)/vectors

@@ -138,14 +138,13 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     reg          pol;
 
     // The beat as pixel (x, y) of its frame; a SOF beat is pixel (0, 0) under the new registers.
-    wire          sof     = a_sof;
-    wire          pix     = sof | (a_v & open);
+    wire          pix     = a_sof | (a_v & open);
     wire          eol     = pix & a_last;
-    wire          cur     = sof ? a_bank : bank;
-    wire          line0   = sof | y_z;
+    wire          cur     = a_sof ? a_bank : bank;
+    wire          line0   = a_sof | y_z;
     wire          x_full  = (xc == W_MAX);
     wire          y_full  = (yc == H_MAX);
-    wire          accept  = sof | (~y_full & (y_z ? ~x_full : (xc < lim)));
+    wire          accept  = a_sof | (~y_full & (y_z ? ~x_full : (xc < lim)));
     wire [15:0]   x_inc   = (x == 16'hFFFF) ? x : x + 16'd1;
     wire [15:0]   y_inc   = (y == 16'hFFFF) ? y : y + 16'd1;
     wire [WC-1:0] xc_inc  = x_full ? xc : xc + 1'b1;
@@ -154,15 +153,15 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     wire          len_ok  = wref_max ? (x[15:1] == 15'h7FFF) : (x == wref_m1);
     // binarize under the frame's registers, or the new ones for a SOF (two comparators: the choice
     // comes after the carry chains)
-    wire          part    = sof ? (a_data >= a_thr) ^ a_pol : (a_data >= thr) ^ pol;
-    wire          bad_cur   = (~sof & bad) | (eol & ~line0 & ~len_ok);
-    wire          over_cur  = ~sof & (over | x_full | y_full);
-    wire          nosof_cur = sof ? pend_nosof : nosof;
+    wire          part    = a_sof ? (a_data >= a_thr) ^ a_pol : (a_data >= thr) ^ pol;
+    wire          bad_cur   = (~a_sof & bad) | (eol & ~line0 & ~len_ok);
+    wire          over_cur  = ~a_sof & (over | x_full | y_full);
+    wire          nosof_cur = a_sof ? pend_nosof : nosof;
     // FRAME_H lines complete
-    wire          close_eol = eol & (sof ? a_fh_one : fh_nz & last);
+    wire          close_eol = eol & (a_sof ? a_fh_one : fh_nz & last);
 
     // A SOF closes the open frame first (SPEC 3.1.1); a cut line counts as a bad line.
-    wire          close_sof = sof & open;
+    wire          close_sof = a_sof & open;
     wire          cut       = close_sof & x_nz;
 
     // Closed frames: flags and geometry, registered, go to the slot in the next cycle (the
@@ -185,9 +184,9 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
         cs_h     <= x_nz ? yc_inc : yc;
         ce_bank  <= cur;
         ce_flags <= {1'b0, over_cur, nosof_cur, bad_cur};
-        ce_w     <= sof ? {{(WC - 1){1'b0}}, 1'b1} : y_z ? xc_inc : lim;
-        ce_h     <= sof ? {{(HC - 1){1'b0}}, 1'b1} : yc_inc;
-        if (sof) s_id[a_bank] <= next_id;
+        ce_w     <= a_sof ? {{(WC - 1){1'b0}}, 1'b1} : y_z ? xc_inc : lim;
+        ce_h     <= a_sof ? {{(HC - 1){1'b0}}, 1'b1} : yc_inc;
+        if (a_sof) s_id[a_bank] <= next_id;
         if (cs_v) begin
             s_flags[cs_bank] <= cs_flags;
             s_w[cs_bank]     <= cs_w;
@@ -208,12 +207,12 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
                 x  <= 16'd0;
                 xc <= {WC{1'b0}};
             end else begin
-                x  <= sof ? 16'd1 : x_inc;
-                xc <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
+                x  <= a_sof ? 16'd1 : x_inc;
+                xc <= a_sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
             end
-            if (eol | sof) begin                                // a SOF beat is line 0 (line 1 after it if eol)
-                y  <= sof ? {15'd0, eol} : y_inc;
-                yc <= sof ? {{(HC - 1){1'b0}}, eol} : yc_inc;
+            if (eol | a_sof) begin                                // a SOF beat is line 0 (line 1 after it if eol)
+                y  <= a_sof ? {15'd0, eol} : y_inc;
+                yc <= a_sof ? {{(HC - 1){1'b0}}, eol} : yc_inc;
             end
         end
 
@@ -228,7 +227,7 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
                 dropped    <= dropped + 32'd1;
                 pend_nosof <= 1'b1;
             end else begin
-                if (sof) begin
+                if (a_sof) begin
                     bank       <= a_bank;
                     next_id    <= next_id + 16'd1;
                     pend_nosof <= 1'b0;
@@ -244,13 +243,13 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
                 x_nz  <= ~eol;
                 y_z   <= line0 & ~eol;
                 if (eol) begin
-                    last <= sof ? a_fh_two : (y == fh_m2);     // line y + 1 is line FRAME_H - 1
+                    last <= a_sof ? a_fh_two : (y == fh_m2);     // line y + 1 is line FRAME_H - 1
                     if (line0) begin
-                        wref_m1  <= sof ? 16'd0 : x;
-                        wref_max <= ~sof & (x[15:1] == 15'h7FFF);
-                        lim      <= sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
+                        wref_m1  <= a_sof ? 16'd0 : x;
+                        wref_max <= ~a_sof & (x[15:1] == 15'h7FFF);
+                        lim      <= a_sof ? {{(WC - 1){1'b0}}, 1'b1} : xc_inc;
                     end
-                end else if (sof) begin
+                end else if (a_sof) begin
                     last <= a_fh_one;
                 end
             end
@@ -266,16 +265,16 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
             ev_cut   <= 1'b0;
             ev_close <= 2'b00;
         end else begin
-            ev_sof   <= sof;
+            ev_sof   <= a_sof;
             ev_pix   <= pix & accept;
             ev_part  <= pix & accept & part;
-            ev_eol   <= eol & (sof | ~y_full);
+            ev_eol   <= eol & (a_sof | ~y_full);
             ev_cut   <= cut & ~y_full;
             ev_close <= {(close_sof & bank) | (close_eol & cur), (close_sof & ~bank) | (close_eol & ~cur)};
         end
         ev_bank  <= cur;
-        ev_x     <= sof ? {XW{1'b0}} : x[XW-1:0];
-        ev_y     <= sof ? {YW{1'b0}} : y[YW-1:0];
+        ev_x     <= a_sof ? {XW{1'b0}} : x[XW-1:0];
+        ev_y     <= a_sof ? {YW{1'b0}} : y[YW-1:0];
         ev_cut_y <= y[YW-1:0];
     end
 

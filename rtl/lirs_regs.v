@@ -49,112 +49,102 @@ module lirs_regs #(
     localparam VERSION = `LIRS_LAYOUT_VERSION;
     localparam [31:0] CONFIG = {VERSION[7:0], 4'd0, N_LINES[3:0], 3'd0, RW[4:0], YW[3:0], XW[3:0]};
 
-    function [31:0] merge(input [31:0] old, input [31:0] data, input [3:0] strb);
+    function [31:0] mask(input integer width);
+        mask = 32'hFFFFFFFF >> (32 - width);
+    endfunction
+    // The registers in map order: rw ones first (index k of cfg_*), then the read-only words.
+    localparam NRW = 10, NREG = 15;
+    localparam [8*NREG-1:0] ADDRS = {`LIRS_REG_STATUS, `LIRS_REG_DROPPED, `LIRS_REG_FRAMES, `LIRS_REG_CONFIG,
+        `LIRS_REG_ID, `LIRS_REG_REF_ANGLE, `LIRS_REG_MIN_AREA, `LIRS_REG_ISO_THR, `LIRS_REG_CS_THR,
+        `LIRS_REG_EQ_THR, `LIRS_REG_ITER_LIMIT, `LIRS_REG_ALPHA, `LIRS_REG_FRAME_H, `LIRS_REG_THRESHOLD,
+        `LIRS_REG_CTRL};
+    localparam [32*NRW-1:0] RESETS = {`LIRS_REG_REF_ANGLE_RESET, `LIRS_REG_MIN_AREA_RESET,
+        `LIRS_REG_ISO_THR_RESET, `LIRS_REG_CS_THR_RESET, `LIRS_REG_EQ_THR_RESET, `LIRS_REG_ITER_LIMIT_RESET,
+        `LIRS_REG_ALPHA_RESET, `LIRS_REG_FRAME_H_RESET, `LIRS_REG_THRESHOLD_RESET, `LIRS_REG_CTRL_RESET};
+    // rw registers keep only their width (the rest of the word is constant zero)
+    localparam [32*NRW-1:0] MASKS = {mask(`LIRS_REG_REF_ANGLE_WIDTH), mask(`LIRS_REG_MIN_AREA_WIDTH),
+        mask(`LIRS_REG_ISO_THR_WIDTH), mask(`LIRS_REG_CS_THR_WIDTH), mask(`LIRS_REG_EQ_THR_WIDTH),
+        mask(`LIRS_REG_ITER_LIMIT_WIDTH), mask(`LIRS_REG_ALPHA_WIDTH), mask(`LIRS_REG_FRAME_H_WIDTH),
+        mask(`LIRS_REG_THRESHOLD_WIDTH), mask(`LIRS_REG_CTRL_WIDTH)};
+    function [NREG-1:0] decode(input [7:0] addr);   // one-hot register of a word address, or none
         integer i;
-        for (i = 0; i < 4; i = i + 1)
-            merge[8 * i +: 8] = strb[i] ? data[8 * i +: 8] : old[8 * i +: 8];
+        for (i = 0; i < NREG; i = i + 1) decode[i] = (addr == ADDRS[8 * i +: 8]);
     endfunction
 
-    // rw registers, 32 bits of which only the register's width is ever nonzero
-    localparam [31:0] M_CTRL       = 32'hFFFFFFFF >> (32 - `LIRS_REG_CTRL_WIDTH);
-    localparam [31:0] M_THRESHOLD  = 32'hFFFFFFFF >> (32 - `LIRS_REG_THRESHOLD_WIDTH);
-    localparam [31:0] M_FRAME_H    = 32'hFFFFFFFF >> (32 - `LIRS_REG_FRAME_H_WIDTH);
-    localparam [31:0] M_ALPHA      = 32'hFFFFFFFF >> (32 - `LIRS_REG_ALPHA_WIDTH);
-    localparam [31:0] M_ITER_LIMIT = 32'hFFFFFFFF >> (32 - `LIRS_REG_ITER_LIMIT_WIDTH);
-    localparam [31:0] M_EQ_THR     = 32'hFFFFFFFF >> (32 - `LIRS_REG_EQ_THR_WIDTH);
-    localparam [31:0] M_CS_THR     = 32'hFFFFFFFF >> (32 - `LIRS_REG_CS_THR_WIDTH);
-    localparam [31:0] M_ISO_THR    = 32'hFFFFFFFF >> (32 - `LIRS_REG_ISO_THR_WIDTH);
-    localparam [31:0] M_MIN_AREA   = 32'hFFFFFFFF >> (32 - `LIRS_REG_MIN_AREA_WIDTH);
-    localparam [31:0] M_REF_ANGLE  = 32'hFFFFFFFF >> (32 - `LIRS_REG_REF_ANGLE_WIDTH);
-    reg [31:0] r_ctrl, r_threshold, r_frame_h, r_alpha, r_iter_limit,
-               r_eq_thr, r_cs_thr, r_iso_thr, r_min_area, r_ref_angle;
-
-    wire [7:0] waddr = {s_axil_awaddr[7:2], 2'b00};
-    wire [7:0] raddr = {s_axil_araddr[7:2], 2'b00};
-    wire       unused_byte_addr = &{1'b0, s_axil_awaddr[1:0], s_axil_araddr[1:0]};
-    wire       wr = s_axil_awvalid & s_axil_wvalid & ~s_axil_bvalid;
+    // A write is taken when address and data are both valid, applied in the next cycle from flip-flops
+    // (the decoded address and the byte strobes are the enables: no wide decode before them) and
+    // answered in the same cycle. The next write is taken once the response is.
+    reg        w_go;
+    reg [NRW-1:0]  w_sel;
+    reg [3:0]  w_strb;
+    reg [31:0] w_data;
+    wire [NREG-1:0] w_hit = decode({s_axil_awaddr[7:2], 2'b00});
+    wire       wr = s_axil_awvalid & s_axil_wvalid & ~s_axil_bvalid & ~w_go;
+    wire       unused = &{1'b0, s_axil_awaddr[1:0], s_axil_araddr[1:0], w_hit[NREG-1:NRW]};
     assign s_axil_awready = wr;
     assign s_axil_wready  = wr;
     assign s_axil_bresp   = 2'b00;
-
     always @(posedge clk) begin
         if (rst) begin
+            w_go          <= 1'b0;
             s_axil_bvalid <= 1'b0;
-            r_ctrl       <= `LIRS_REG_CTRL_RESET;
-            r_threshold  <= `LIRS_REG_THRESHOLD_RESET;
-            r_frame_h    <= `LIRS_REG_FRAME_H_RESET;
-            r_alpha      <= `LIRS_REG_ALPHA_RESET;
-            r_iter_limit <= `LIRS_REG_ITER_LIMIT_RESET;
-            r_eq_thr     <= `LIRS_REG_EQ_THR_RESET;
-            r_cs_thr     <= `LIRS_REG_CS_THR_RESET;
-            r_iso_thr    <= `LIRS_REG_ISO_THR_RESET;
-            r_min_area   <= `LIRS_REG_MIN_AREA_RESET;
-            r_ref_angle  <= `LIRS_REG_REF_ANGLE_RESET;
         end else begin
-            if (wr) s_axil_bvalid <= 1'b1;
+            w_go <= wr;
+            if (w_go) s_axil_bvalid <= 1'b1;
             else if (s_axil_bready) s_axil_bvalid <= 1'b0;
-            if (wr) begin
-                case (waddr)
-                    `LIRS_REG_CTRL:       r_ctrl       <= merge(r_ctrl,       s_axil_wdata, s_axil_wstrb) & M_CTRL;
-                    `LIRS_REG_THRESHOLD:  r_threshold  <= merge(r_threshold,  s_axil_wdata, s_axil_wstrb) & M_THRESHOLD;
-                    `LIRS_REG_FRAME_H:    r_frame_h    <= merge(r_frame_h,    s_axil_wdata, s_axil_wstrb) & M_FRAME_H;
-                    `LIRS_REG_ALPHA:      r_alpha      <= merge(r_alpha,      s_axil_wdata, s_axil_wstrb) & M_ALPHA;
-                    `LIRS_REG_ITER_LIMIT: r_iter_limit <= merge(r_iter_limit, s_axil_wdata, s_axil_wstrb) & M_ITER_LIMIT;
-                    `LIRS_REG_EQ_THR:     r_eq_thr     <= merge(r_eq_thr,     s_axil_wdata, s_axil_wstrb) & M_EQ_THR;
-                    `LIRS_REG_CS_THR:     r_cs_thr     <= merge(r_cs_thr,     s_axil_wdata, s_axil_wstrb) & M_CS_THR;
-                    `LIRS_REG_ISO_THR:    r_iso_thr    <= merge(r_iso_thr,    s_axil_wdata, s_axil_wstrb) & M_ISO_THR;
-                    `LIRS_REG_MIN_AREA:   r_min_area   <= merge(r_min_area,   s_axil_wdata, s_axil_wstrb) & M_MIN_AREA;
-                    `LIRS_REG_REF_ANGLE:  r_ref_angle  <= merge(r_ref_angle,  s_axil_wdata, s_axil_wstrb) & M_REF_ANGLE;
-                    default: ;
-                endcase
+        end
+        w_sel  <= w_hit[NRW-1:0];
+        w_strb <= s_axil_wstrb;
+        w_data <= s_axil_wdata;
+    end
+
+    reg [32*NRW-1:0] rw;
+    genvar k, b;
+    generate
+        for (k = 0; k < NRW; k = k + 1) begin : rw_reg
+            for (b = 0; b < 4; b = b + 1) begin : lane
+                always @(posedge clk)
+                    if (rst) rw[32 * k + 8 * b +: 8] <= RESETS[32 * k + 8 * b +: 8];
+                    else if (w_go && w_sel[k] && w_strb[b])
+                        rw[32 * k + 8 * b +: 8] <= w_data[8 * b +: 8] & MASKS[32 * k + 8 * b +: 8];
             end
         end
-    end
+    endgenerate
+    assign cfg_ctrl       = rw[32 * 0 +: `LIRS_REG_CTRL_WIDTH];
+    assign cfg_threshold  = rw[32 * 1 +: `LIRS_REG_THRESHOLD_WIDTH];
+    assign cfg_frame_h    = rw[32 * 2 +: `LIRS_REG_FRAME_H_WIDTH];
+    assign cfg_alpha      = rw[32 * 3 +: `LIRS_REG_ALPHA_WIDTH];
+    assign cfg_iter_limit = rw[32 * 4 +: `LIRS_REG_ITER_LIMIT_WIDTH];
+    assign cfg_eq_thr     = rw[32 * 5 +: `LIRS_REG_EQ_THR_WIDTH];
+    assign cfg_cs_thr     = rw[32 * 6 +: `LIRS_REG_CS_THR_WIDTH];
+    assign cfg_iso_thr    = rw[32 * 7 +: `LIRS_REG_ISO_THR_WIDTH];
+    assign cfg_min_area   = rw[32 * 8 +: `LIRS_REG_MIN_AREA_WIDTH];
+    assign cfg_ref_angle  = rw[32 * 9 +: `LIRS_REG_REF_ANGLE_WIDTH];
 
-    assign cfg_ctrl       = r_ctrl[`LIRS_REG_CTRL_WIDTH-1:0];
-    assign cfg_threshold  = r_threshold[`LIRS_REG_THRESHOLD_WIDTH-1:0];
-    assign cfg_frame_h    = r_frame_h[`LIRS_REG_FRAME_H_WIDTH-1:0];
-    assign cfg_alpha      = r_alpha[`LIRS_REG_ALPHA_WIDTH-1:0];
-    assign cfg_iter_limit = r_iter_limit[`LIRS_REG_ITER_LIMIT_WIDTH-1:0];
-    assign cfg_eq_thr     = r_eq_thr[`LIRS_REG_EQ_THR_WIDTH-1:0];
-    assign cfg_cs_thr     = r_cs_thr[`LIRS_REG_CS_THR_WIDTH-1:0];
-    assign cfg_iso_thr    = r_iso_thr[`LIRS_REG_ISO_THR_WIDTH-1:0];
-    assign cfg_min_area   = r_min_area[`LIRS_REG_MIN_AREA_WIDTH-1:0];
-    assign cfg_ref_angle  = r_ref_angle[`LIRS_REG_REF_ANGLE_WIDTH-1:0];
-
-    reg [31:0] rword;
+    // A read: the address is decoded into flip-flops with the handshake, the word is an AND-OR of the
+    // registers under that one-hot select, registered in the next cycle with rvalid.
+    wire [32*NREG-1:0] words = {30'd0, busy, in_frame, dropped, frames, CONFIG, `LIRS_REG_ID_RESET, rw};
+    reg                r_go;
+    reg [NREG-1:0]     r_sel;
+    reg [31:0]         rword;
+    integer            i;
     always @* begin
-        case (raddr)
-            `LIRS_REG_CTRL:       rword = r_ctrl;
-            `LIRS_REG_THRESHOLD:  rword = r_threshold;
-            `LIRS_REG_FRAME_H:    rword = r_frame_h;
-            `LIRS_REG_ALPHA:      rword = r_alpha;
-            `LIRS_REG_ITER_LIMIT: rword = r_iter_limit;
-            `LIRS_REG_EQ_THR:     rword = r_eq_thr;
-            `LIRS_REG_CS_THR:     rword = r_cs_thr;
-            `LIRS_REG_ISO_THR:    rword = r_iso_thr;
-            `LIRS_REG_MIN_AREA:   rword = r_min_area;
-            `LIRS_REG_REF_ANGLE:  rword = r_ref_angle;
-            `LIRS_REG_ID:         rword = `LIRS_REG_ID_RESET;
-            `LIRS_REG_CONFIG:     rword = CONFIG;
-            `LIRS_REG_FRAMES:     rword = frames;
-            `LIRS_REG_DROPPED:    rword = dropped;
-            `LIRS_REG_STATUS:     rword = {30'd0, busy, in_frame};
-            default:              rword = 32'd0;
-        endcase
+        rword = 32'd0;
+        for (i = 0; i < NREG; i = i + 1) rword = rword | (words[32 * i +: 32] & {32{r_sel[i]}});
     end
-
-    assign s_axil_arready = ~s_axil_rvalid;
+    assign s_axil_arready = ~s_axil_rvalid & ~r_go;
     assign s_axil_rresp   = 2'b00;
     always @(posedge clk) begin
         if (rst) begin
+            r_go          <= 1'b0;
             s_axil_rvalid <= 1'b0;
-        end else if (s_axil_arvalid & s_axil_arready) begin
-            s_axil_rvalid <= 1'b1;
-            s_axil_rdata  <= rword;
-        end else if (s_axil_rready) begin
-            s_axil_rvalid <= 1'b0;
+        end else begin
+            r_go <= s_axil_arvalid & s_axil_arready;
+            if (r_go) s_axil_rvalid <= 1'b1;
+            else if (s_axil_rready) s_axil_rvalid <= 1'b0;
         end
+        if (s_axil_arvalid & s_axil_arready) r_sel <= decode({s_axil_araddr[7:2], 2'b00});
+        if (r_go) s_axil_rdata <= rword;
     end
 `ifdef FORMAL
     // AXI4-Lite slave properties (SymbiYosys, rtl/formal/lirs_regs.sby). As the top of a proof the
@@ -187,33 +177,39 @@ module lirs_regs #(
             f_rd_out <= f_rd_out + (s_axil_arvalid && s_axil_arready) - (s_axil_rvalid && s_axil_rready);
         end
     always @(*) if (f_past && !rst) begin
-        // one response per request, none without one
-        assert(f_wr_out == {1'b0, s_axil_bvalid});
-        assert(f_rd_out == {1'b0, s_axil_rvalid});
+        // one response per request, none without one, and one request at a time
+        assert(f_wr_out == {1'b0, w_go | s_axil_bvalid} && !(w_go && s_axil_bvalid));
+        assert(f_rd_out == {1'b0, r_go | s_axil_rvalid} && !(r_go && s_axil_rvalid));
         // address and data of a write are taken together
         assert(s_axil_awready == s_axil_wready);
         assert(!(s_axil_awready && !(s_axil_awvalid && s_axil_wvalid)));
         assert(s_axil_bresp == 2'b00 && s_axil_rresp == 2'b00);
+        // rw registers keep only their width
+        assert((rw & ~MASKS) == 0);
     end
     always @(posedge clk) if (f_past && !$past(rst) && !rst) begin
         // a response is held, unchanged, until it is taken
         if ($past(s_axil_bvalid && !s_axil_bready)) assert(s_axil_bvalid);
         if ($past(s_axil_rvalid && !s_axil_rready)) assert(s_axil_rvalid && $stable(s_axil_rdata));
-        // a read returns the register as it was when the address was taken
-        if ($past(s_axil_arvalid && s_axil_arready)) assert(s_axil_rdata == $past(rword));
-        // the configuration changes only by a write
-        if (!$past(s_axil_awvalid && s_axil_awready))
+        // the configuration changes only by a write, in the cycle after it was taken
+        if (!$past(w_go))
             assert($stable({cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha, cfg_iter_limit, cfg_eq_thr,
                             cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle}));
     end
-    // a full-word write to THRESHOLD reads back as its low 8 bits
-    always @(posedge clk) if (f_past && !$past(rst) && $past(s_axil_awvalid && s_axil_awready)
-                              && $past(waddr) == `LIRS_REG_THRESHOLD && $past(s_axil_wstrb) == 4'hF)
-        assert(cfg_threshold == $past(s_axil_wdata[7:0]));
+    // a full-word write to THRESHOLD sets its low 8 bits
+    reg f_past2 = 1'b0;
+    always @(posedge clk) f_past2 <= f_past;
+    always @(posedge clk) if (f_past2 && !$past(rst, 2) && !$past(rst) && $past(s_axil_awvalid && s_axil_awready, 2)
+                              && $past(s_axil_awaddr[7:2], 2) == `LIRS_REG_THRESHOLD >> 2 && $past(s_axil_wstrb, 2) == 4'hF)
+        assert(cfg_threshold == $past(s_axil_wdata[7:0], 2));
+    // a read returns the register addressed: a read of THRESHOLD gives cfg_threshold as it was in the cycle after the address
+    always @(posedge clk) if (f_past2 && !$past(rst, 2) && !$past(rst) && $past(s_axil_arvalid && s_axil_arready, 2)
+                              && $past(s_axil_araddr[7:2], 2) == `LIRS_REG_THRESHOLD >> 2)
+        assert(s_axil_rdata == {24'd0, $past(cfg_threshold)});
     always @(posedge clk) if (f_past && !rst) begin
-        // full rate: one write and one read every other cycle
-        cover(s_axil_bvalid && s_axil_bready && $past(s_axil_bvalid && s_axil_bready, 2)
-              && s_axil_rvalid && s_axil_rready && $past(s_axil_rvalid && s_axil_rready, 2));
+        // full rate: one write and one read every third cycle
+        cover(s_axil_bvalid && s_axil_bready && $past(s_axil_bvalid && s_axil_bready, 3)
+              && s_axil_rvalid && s_axil_rready && $past(s_axil_rvalid && s_axil_rready, 3));
     end
 `undef REGS_ASSUME
 `endif

@@ -101,7 +101,7 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     moment_acc #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_moment_acc (
         .clk(clk), .rst(rst),
         .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
-        .ev_y(ev_y), .ev_eol(ev_eol), .desc_sel(desc_bank),
+        .ev_y(ev_y), .ev_eol(ev_eol), .ev_close(ev_close), .desc_take(desc_valid & desc_ready),
         .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
         .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
         .desc_m12(desc_m12), .desc_m03(desc_m03),

@@ -1,15 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 // moment_acc (SPEC 3.3): the ten raw moments m_pq = sum x^p y^q over the part pixels, p + q <= 3,
-// and the bounding box, one snapshot per line-table bank.
+// and the bounding box, and a snapshot of them that serves the descriptor.
 //
 // Multiplier-free: every term x^p y^q of the current pixel comes from finite differences, stepped
 // in x from pixel to pixel (accepted pixels of a line are x = 0, 1, 2, ...) and in y from line to
 // line, and each part pixel adds its terms to the accumulators. This equals the row-sum form of
 // SPEC 3.3 (m_pq = sum_y y^q s_p(y)) exactly, keeps every adder to one carry chain of at most MW(p,q)
 // bits, and makes a frame's moments final three cycles after its last pixel, so a line end or a frame
-// end costs nothing. The accumulators restart at each SOF; each bank keeps a snapshot of its frame's.
-module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, desc_sel, desc_m00,
+// end costs nothing. The accumulators restart at each SOF.
+//
+// One snapshot holds the sums of the closed frame whose descriptor is offered (desc_take: it was
+// accepted). A frame closed by a SOF is copied in the SOF's cycle of stage 1, when the accumulators
+// restart; a frame closed by its line end is copied once its sums are final, or, if the snapshot still
+// holds the previous frame, at that frame's desc_take. No sums are lost: a SOF is accepted only when its
+// line-table bank is free, so the frame two before it has been taken, and at most one frame waits.
+module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_close, desc_take, desc_m00,
                   desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03,
                   desc_xmin, desc_xmax, desc_ymin, desc_ymax);
     parameter MAX_W    = 2048;
@@ -26,7 +32,8 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     input  wire [XW-1:0]   ev_x;
     input  wire [YW-1:0]   ev_y;
     input  wire            ev_eol;
-    input  wire            desc_sel;
+    input  wire [1:0]      ev_close;   // per bank: its frame closed with the event
+    input  wire            desc_take;  // the offered descriptor is accepted
     output wire [MW00-1:0] desc_m00;
     output wire [MW10-1:0] desc_m10;
     output wire [MW01-1:0] desc_m01;
@@ -96,7 +103,7 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
 
     // Stage 1 registers the pixel's terms and its bank; stage 2 adds them to the bank's accumulators
     // and bounding box. Each term fits its moment's width.
-    reg                t_clr, t_hit, t_bank;      // one flip-flop each, no gate before the adders' enables
+    reg                t_clr, t_hit, t_old, t_cur;  // one flip-flop each, no gate before the enables
     reg [XW-1:0]       t_x;
     reg [YW-1:0]       t_y;
     reg [2*XW-1:0]     t_x2;
@@ -110,11 +117,14 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
         if (rst) begin
             t_clr <= 1'b0;
             t_hit <= 1'b0;
+            t_old <= 1'b0;
+            t_cur <= 1'b0;
         end else begin
             t_clr <= ev_sof;
             t_hit <= ev_part;
+            t_old <= ev_close[~ev_bank];           // a SOF closed the frame before its own
+            t_cur <= ev_close[ev_bank];            // the event's own frame closed
         end
-        t_bank <= ev_bank;
         t_x    <= ev_x;
         t_y    <= ev_y;
         t_x2   <= x2;
@@ -127,9 +137,7 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     end
 
     // One set of accumulators and one bounding box serve the open frame (pixels come one frame after
-    // the other; a SOF restarts them); a bank's snapshot copies them the cycle after each pixel of its
-    // frame, so after the frame it holds the frame's sums. The snapshots are flip-flops with an enable
-    // (no adders, no multiplexers); the moments are final three cycles after the last pixel.
+    // the other; a SOF restarts them); the moments are final three cycles after the last pixel.
     reg [MW00-1:0] a00;
     reg [MW10-1:0] a10;
     reg [MW20-1:0] a20;
@@ -140,9 +148,7 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     reg [MW02-1:0] a02;
     reg [MW12-1:0] a12;
     reg [MW03-1:0] a03;
-    reg [1:0]      upd;                                // the bank whose frame the last pixel updated
     always @(posedge clk) begin
-        upd <= rst ? 2'b00 : {t_bank, ~t_bank} & {2{t_clr | t_hit}};
         // a SOF is pixel (0, 0), whose only nonzero term is x^0 y^0 = 1
         if (t_clr) begin
             a00 <= {{(MW00 - 1){1'b0}}, t_hit};
@@ -181,43 +187,35 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
         end
     end
 
-    genvar k;
-    generate
-        for (k = 0; k < 2; k = k + 1) begin : bk
-            reg [MW00-1:0] m00;
-            reg [MW10-1:0] m10;
-            reg [MW20-1:0] m20;
-            reg [MW30-1:0] m30;
-            reg [MW01-1:0] m01;
-            reg [MW11-1:0] m11;
-            reg [MW21-1:0] m21;
-            reg [MW02-1:0] m02;
-            reg [MW12-1:0] m12;
-            reg [MW03-1:0] m03;
-            reg            any;
-            reg [XW-1:0]   xmin, xmax;
-            reg [YW-1:0]   ymin, ymax;
-            always @(posedge clk)
-                if (upd[k])
-                    {m00, m10, m20, m30, m01, m11, m21, m02, m12, m03, any, xmin, xmax, ymin, ymax} <=
-                        {a00, a10, a20, a30, a01, a11, a21, a02, a12, a03, a_any, a_xmin, a_xmax, a_ymin, a_ymax};
+    // The snapshot: loaded from the accumulators, offered as the descriptor's sums until taken.
+    reg  u_cur, a_wait, s_full;
+    wire final_cur = u_cur | a_wait;                     // the accumulators hold a closed frame's sums
+    wire load      = t_old | (final_cur & (~s_full | desc_take));
+    always @(posedge clk) begin
+        if (rst) begin
+            u_cur  <= 1'b0;
+            a_wait <= 1'b0;
+            s_full <= 1'b0;
+        end else begin
+            u_cur  <= t_cur;
+            a_wait <= final_cur & ~load;
+            s_full <= load | (s_full & ~desc_take);
         end
-    endgenerate
+    end
 
-    assign desc_m00  = desc_sel ? bk[1].m00 : bk[0].m00;
-    assign desc_m10  = desc_sel ? bk[1].m10 : bk[0].m10;
-    assign desc_m01  = desc_sel ? bk[1].m01 : bk[0].m01;
-    assign desc_m20  = desc_sel ? bk[1].m20 : bk[0].m20;
-    assign desc_m11  = desc_sel ? bk[1].m11 : bk[0].m11;
-    assign desc_m02  = desc_sel ? bk[1].m02 : bk[0].m02;
-    assign desc_m30  = desc_sel ? bk[1].m30 : bk[0].m30;
-    assign desc_m21  = desc_sel ? bk[1].m21 : bk[0].m21;
-    assign desc_m12  = desc_sel ? bk[1].m12 : bk[0].m12;
-    assign desc_m03  = desc_sel ? bk[1].m03 : bk[0].m03;
-    wire   sel_any   = desc_sel ? bk[1].any : bk[0].any;
-    assign desc_xmin = sel_any ? (desc_sel ? bk[1].xmin : bk[0].xmin) : {XW{1'b0}};
-    assign desc_xmax = sel_any ? (desc_sel ? bk[1].xmax : bk[0].xmax) : {XW{1'b0}};
-    assign desc_ymin = sel_any ? (desc_sel ? bk[1].ymin : bk[0].ymin) : {YW{1'b0}};
-    assign desc_ymax = sel_any ? (desc_sel ? bk[1].ymax : bk[0].ymax) : {YW{1'b0}};
+    localparam SNAP_W = MW00 + MW10 + MW20 + MW30 + MW01 + MW11 + MW21 + MW02 + MW12 + MW03 + 1 + 2 * XW + 2 * YW;
+    reg  [SNAP_W-1:0] snap;
+    wire              s_any;
+    wire [XW-1:0]     s_xmin, s_xmax;
+    wire [YW-1:0]     s_ymin, s_ymax;
+    always @(posedge clk)
+        if (load)
+            snap <= {a00, a10, a20, a30, a01, a11, a21, a02, a12, a03, a_any, a_xmin, a_xmax, a_ymin, a_ymax};
+    assign {desc_m00, desc_m10, desc_m20, desc_m30, desc_m01, desc_m11, desc_m21, desc_m02, desc_m12, desc_m03,
+            s_any, s_xmin, s_xmax, s_ymin, s_ymax} = snap;
+    assign desc_xmin = s_any ? s_xmin : {XW{1'b0}};
+    assign desc_xmax = s_any ? s_xmax : {XW{1'b0}};
+    assign desc_ymin = s_any ? s_ymin : {YW{1'b0}};
+    assign desc_ymax = s_any ? s_ymax : {YW{1'b0}};
 endmodule
 `default_nettype wire

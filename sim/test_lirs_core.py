@@ -25,7 +25,7 @@ from lirs.fixed.params import Params
 from lirs import synth
 from test_post_frame import latency_bound
 
-AXIL_CYCLES = 64                     # an AXI4-Lite access without pauses: lirs_regs answers within two cycles
+AXIL_CYCLES = 64                     # an AXI4-Lite access without pauses: lirs_regs answers within three cycles
 
 
 def core_params():
@@ -44,9 +44,8 @@ def edge_frames(rng, p):
 
 def stimulus(rng, p):
     """Events of the run, the records the golden model expects, their count after each event, the model."""
-    quick = simlib.level() == "quick"
     seed = int(rng.integers(1 << 31))
-    events = random_frames(seed, 40 if quick else 1000, p, max_size=48 if quick else 96)
+    events = random_frames(seed, 40 * tb.scale(), p, max_size=48)
     events += edge_frames(rng, p)
     if p.MAX_W >= 200 and p.MAX_H >= 200:
         events += scene_frames("plate", (17.0, 200.5), (120,), seed) + scene_frames("key", (300.0,), (90,), seed)

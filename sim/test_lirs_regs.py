@@ -29,7 +29,7 @@ UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
 PAUSE_PERIOD = 97                    # each channel's pause pattern repeats after this many cycles
 # A transaction passes at most three channels one after the other (AW and W together, then B; AR, then
 # R), each paused at most PAUSE_PERIOD cycles in a row (unless all 97 pauses are set: P = 0.4^97);
-# lirs_regs answers within two cycles, cocotbext-axi adds a few.
+# lirs_regs answers within three cycles, cocotbext-axi adds a few.
 AXIL_CYCLES = 3 * PAUSE_PERIOD + 32
 
 

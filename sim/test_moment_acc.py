@@ -3,7 +3,8 @@
 
 frame_ctrl's events drive the module directly, up to one per cycle: frames of random size (1x1, 1xN,
 Nx1, lines shorter than line 0), closed by their FRAME_H-th EOL, by the next SOF or by a SOF that cuts
-the last line, back to back in alternating banks, and frames with the largest coordinates.
+the last line, back to back in alternating banks, descriptors taken late (frames closing while the
+previous one waits), and frames with the largest coordinates.
 """
 
 import cocotb
@@ -17,23 +18,23 @@ FIELDS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
 
 
 LATENCY = 3                          # a frame's results are final three cycles after its close event
+HOLD = 4                             # a descriptor is taken up to HOLD cycles after it is offered
 
 
 async def check_frames(dut, rng, frames, idle):
-    """Stream the frames as events; read each bank's results once final, compare with the model.
-    A bank is reopened only after it has been read. Returns the model's expect() of the frames."""
+    """Stream the frames as events; take each closed frame's descriptor once offered (LATENCY cycles
+    after its close event and after the previous take), at random up to HOLD cycles later, so that
+    frames close while the previous one waits; compare with the model. As line_table's allocator, a
+    bank is reopened only after its frame was taken. Returns the model's expect() of the frames."""
     p = tb.params()
     evs, want = tb.frame_events(p, frames)
     free = [True, True]
     closed = []                      # (bank, cycle of its close event), oldest first
-    sel = []                         # the bank being read and the cycle it was selected
+    state = {"last_take": -1, "due": None}
     got = []
 
     def on_cycle(cycle, ev):
-        if sel and cycle > sel[1]:
-            got.append({f: int(getattr(dut, "desc_" + f).value) for f in FIELDS})
-            free[sel[0]] = True
-            sel.clear()
+        dut.desc_take.value = 0
         if ev and ev["sof"]:
             free[ev["bank"]] = False
         if ev and ev["close"]:
@@ -41,13 +42,17 @@ async def check_frames(dut, rng, frames, idle):
             for bank in sorted(range(2), key=lambda b: b == ev["bank"]):
                 if ev["close"] >> bank & 1:
                     closed.append((bank, cycle))
-        if not sel and closed and cycle >= closed[0][1] + LATENCY - 1:
-            bank = closed.pop(0)[0]
-            dut.desc_sel.value = bank
-            sel.extend((bank, cycle))
+        if closed and cycle >= closed[0][1] + LATENCY and cycle > state["last_take"]:
+            if state["due"] is None:
+                state["due"] = cycle + (int(rng.integers(HOLD + 1)) if rng.random() < 0.5 else 0)
+            if cycle >= state["due"]:
+                got.append({f: int(getattr(dut, "desc_" + f).value) for f in FIELDS})
+                free[closed.pop(0)[0]] = True
+                dut.desc_take.value = 1
+                state.update(last_take=cycle, due=None)
 
-    # a SOF waits for its bank at most until the older frame's results are final and read
-    driver = tb.Events(dut, rng, 2 * (LATENCY + 2), idle, can_open=lambda bank: free[bank])
+    # a SOF waits for its bank at most until the older frame's results are final and taken
+    driver = tb.Events(dut, rng, 2 * (LATENCY + HOLD + 2), idle, can_open=lambda bank: free[bank])
     driver.on_cycle.append(on_cycle)
     await driver.run(evs, until=lambda: len(got) >= len(want))
     assert len(got) == len(want)

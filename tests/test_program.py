@@ -92,3 +92,16 @@ def test_machine_checks_declared_widths():
     m = Machine(compile_text("def main():\n    take_frame()\n    x: u(4) = 15\n    x = x + 1\n    send_record()\n"))
     with pytest.raises(MachineError, match="main.x = 16 outside its declared width"):
         m.run()
+
+
+def test_machine_reads_the_descriptor_only_while_held():
+    """post_frame reads the stream's descriptor ports directly, and the stream holds them only from
+    take_frame to free_descriptor: a read after free_descriptor is an error."""
+    src = "def main():\n    take_frame()\n    n: u(16) = desc.width\n    free_descriptor()\n{}    send_record()\n"
+    m = Machine(compile_text(src.format("")))
+    m.desc = {a: 7 for a in range(64)}
+    m.run()
+    m = Machine(compile_text(src.format("    n = desc.height\n")))
+    m.desc = {a: 7 for a in range(64)}
+    with pytest.raises(MachineError, match="outside take_frame .. free_descriptor"):
+        m.run()

@@ -4,7 +4,7 @@
 // The post-frame stage (SPEC 4): the engine post_seq runs the program of post_frame.lst once per closed
 // frame; this module gives it its ports and events.
 //
-//   input ports   desc.*  the descriptor of the frame, as it was at take_frame
+//   input ports   desc.*  the descriptor of the frame, which the stream holds until free_descriptor
 //                 walk.*  the sums of the last table_walk pass
 //   output ports  rec.*   the record buffer of result_pack
 //                 walk.*  the line and the mirror centre of the next table_walk pass
@@ -85,9 +85,9 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         .ext_wa(x_wa), .ext_wd(x_wd));
 
     // ---------------------------------------------------------------- input ports (three cycles)
-    // the descriptor's limbs, kept from take_frame on (flip-flops without logic: the descriptor's bank
-    // multiplexer in the stream does not reach the port multiplexer, and zero limbs cost nothing)
-    reg  [16*64-1:0] dflat, dq;
+    // the descriptor's limbs, as the stream holds them from take_frame to free_descriptor (the program
+    // reads no port after free_descriptor; lirs.program.machine checks it); zero limbs cost nothing
+    reg  [16*64-1:0] dflat;
     always @* begin
         dflat = {16 * 64{1'b0}};
         dflat[16*PIN_DESC_FRAME_ID +: 16]  = desc_frame_id;
@@ -127,7 +127,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     always @* begin
         in_grp_n = 128'd0;
         for (l = 0; l < 64; l = l + 1)
-            in_grp_n[16*(l/8) +: 16] = in_grp_n[16*(l/8) +: 16] | (dq[16*l +: 16] & {16{in_sel[l]}});
+            in_grp_n[16*(l/8) +: 16] = in_grp_n[16*(l/8) +: 16] | (dflat[16*l +: 16] & {16{in_sel[l]}});
     end
     always @* begin
         in_or = 16'd0;
@@ -142,6 +142,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     // ---------------------------------------------------------------- events
     wire walk_done, send_ok;
     reg  walk_go, walk_started, ev_ok, taken;
+    reg  [RW-1:0] walk_runs;
     assign ev_ready = ev_ok;                           // registered: nothing reaches the engine's sequencer
     wire ev_done = ev_valid && ev_ok;
     assign walking = walk_started;
@@ -154,14 +155,14 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         if (rst || ev_done) walk_started <= 1'b0;
         else if (walk_go) walk_started <= 1'b1;
         desc_ready <= ev_done && ev_code == E_FREE && !rst;
-        taken <= ev_done && ev_code == E_TAKE;         // a register drives the copy's wide enable
-        if (taken) dq <= dflat;                        // (the descriptor holds until freed)
+        taken <= ev_done && ev_code == E_TAKE;
+        if (taken) walk_runs <= desc_n_runs;           // the walks come after free_descriptor
         rd_release <= ev_done && ev_code == E_RELEASE && !rst;
     end
 
     table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_walk (
         .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV),
-        .n_runs(dq[16*PIN_DESC_N_RUNS +: RW]),
+        .n_runs(walk_runs),
         .rd_addr(rd_addr), .rd_data(rd_data), .done(walk_done), .rf_ra(x_ra), .rf_rb(x_rb), .rf_da(x_da),
         .rf_db(x_db), .rf_we(x_we), .rf_wa(x_wa), .rf_wd(x_wd));
 

@@ -79,9 +79,8 @@ module post_seq #(
     function [9:0] at(input [9:0] base, input signed [5:0] off);   // front of the register file)
         at = base + {{4{off[5]}}, off};
     endfunction
-    reg               a_down;                          // port A steps down the limbs (BITLEN), else up
-    wire signed [5:0] oa_step = oa + $signed({{5{a_down}}, 1'b1});  // one flip-flop into the carry chain
-    wire [9:0]        aa_step = aa + {{9{a_down}}, 1'b1};
+    wire signed [5:0] oa_step = oa + $signed({{5{c_blen}}, 1'b1});  // BITLEN steps down the limbs, else up
+    wire [9:0]        aa_step = aa + {{9{c_blen}}, 1'b1};
     reg  [2:0]        pairs;                           // MUL: products left in the column after this one
     reg               more;                            // pairs != 0
     reg               col;                             // MUL: the column's correction-and-write slot
@@ -329,7 +328,6 @@ module post_seq #(
                     j     <= 4'd0;
                     col   <= 1'b0;
                     pre   <= (op == O_SHIFT);
-                    a_down <= (op == O_BITLEN);
                     pairs <= 3'd0;                     // MUL column 0: the one product a_0 b_0
                     more  <= 1'b0;
                     m_lo  <= 4'd0;

@@ -135,7 +135,7 @@ class Machine:
         """Run until the program sends its record; the record's words."""
         self.record = [0] * ports.REC_HALVES
         self.events = []
-        self.pc, self.stack = 0, []
+        self.pc, self.stack, self.held = 0, [], False
         if self.poison is not None:          # the hardware keeps the last frame's values: rely on none
             noise = self.poison.integers(0, 1 << 16, len(self.regs))
             self.regs = [r if i in self.prog.constants else int(noise[i]) for i, r in enumerate(self.regs)]
@@ -166,6 +166,8 @@ class Machine:
         return limbs
 
     def port_in(self, addr):
+        if not self.held:                    # post_frame reads the stream's descriptor, held until freed
+            raise MachineError(f"IN from port {addr} outside take_frame .. free_descriptor (pc {self.pc})")
         if addr not in self.desc:
             raise MachineError(f"IN from unmapped port {addr}")
         return self.desc[addr]
@@ -219,6 +221,8 @@ class Machine:
         elif op == "EV":
             ev = isa.EVENTS[ins.a]
             self.events.append(ev)
+            if ev in ("take_frame", "free_descriptor"):
+                self.held = ev == "take_frame"
             if ev in ("walk_overlap", "walk_split"):
                 if self.step_hook:
                     self.step_hook(ev)

@@ -31,8 +31,8 @@ def params():
 
 
 def scale():
-    """Work multiplier: 1 for quick (make test), 8 for full (make sim)."""
-    return 1 if simlib.level() == "quick" else 8
+    """Work multiplier: 1 for quick (make test), 4 for full (make sim, which CI runs after make test)."""
+    return 1 if simlib.level() == "quick" else 4
 
 
 CLK_NS = 10

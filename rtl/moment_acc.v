@@ -101,8 +101,8 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
         end
     end
 
-    // Stage 1 registers the pixel's terms and its bank; stage 2 adds them to the bank's accumulators
-    // and bounding box. Each term fits its moment's width.
+    // Stage 1 registers the pixel's terms and which frames closed; stage 2 adds the terms to the
+    // accumulators and the bounding box. Each term fits its moment's width.
     reg                t_clr, t_hit, t_old, t_cur;  // one flip-flop each, no gate before the enables
     reg [XW-1:0]       t_x;
     reg [YW-1:0]       t_y;

@@ -4,6 +4,7 @@ limit named), batches that go on past a bad image, image formats, the trust rule
 is always JSON."""
 
 import json
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -11,6 +12,7 @@ import numpy as np
 import pytest
 
 from lirs import cli
+from lirs.angles import angle_diff
 from lirs.camera import CameraPose, aimed_at
 from lirs.config import LirsConfig
 from lirs.imagefile import read_gray
@@ -96,6 +98,15 @@ def check_demo(out, files, tmp):
     assert "| fixed | plate |" in out
 
 
+def rotation_against(ref_deg):
+    """check: the rotation is the direction minus ref_deg, taken modulo 360 exactly, in every engine."""
+    def check(out, files, tmp):
+        (doc,) = strict_json(out)
+        (obj,) = doc["objects"]
+        assert abs(angle_diff(obj["rotation_deg"], obj["direction_deg"] - math.fmod(ref_deg, 360.0))) < 1e-3
+    return check
+
+
 def check_wide_part(out, files, tmp):
     assert [d["image"] for d in strict_json(out)] == [str(files["plate"])]
 
@@ -114,6 +125,11 @@ CASES = [
     Case("ref-angle-nan", "measure {plate} --ref-angle nan --json", 2, ("ref_angle_deg must be a finite number",)),
     Case("ref-angle-inf-fixed", "measure {plate} --ref-angle inf --engine fixed", 2, ("ref_angle_deg",)),
     Case("ref-angle-nan-fixed", "measure {plate} --ref-angle nan --engine fixed", 2, ("ref_angle_deg",)),
+    Case("ref-angle-huge", "measure {plate} --ref-angle 1e20 --json", 0, (), rotation_against(1e20)),
+    Case("ref-angle-huge-fixed", "measure {plate} --ref-angle 1e20 --json --engine fixed", 0, (),
+         rotation_against(1e20)),
+    Case("ref-angle-largest-fixed", "measure {plate} --ref-angle 1.7e308 --json --engine fixed", 0, (),
+         rotation_against(1.7e308)),
     Case("alpha-nan", "measure {plate} --alpha nan", 2, ("alpha_deg must be a number in (0, 180)",)),
     Case("alpha-register", "measure {plate} --alpha 0.000001 --engine fixed", 2, ("24-bit ALPHA register",)),
     Case("lines-beyond-core", "measure {plate} --alpha 5 --iter-limit 8 --engine fixed", 2, ("N_LINES = 2",)),
@@ -132,6 +148,14 @@ CASES = [
     Case("sort-target-inf", "sort --parts 3 --target inf", 2, ("argument --target: not a finite number",)),
     Case("sort-tol", "sort --parts 1 --tol -1", 2, ("--tol must be at least 0",)),
     Case("sweep-step-nan", "sweep --step nan", 2, ("argument --step: not a finite number",)),
+    Case("sort-parts", "sort --parts 0", 2, ("--parts must be at least 1",)),
+    Case("render-blur", "render {tmp}/o.png --blur 1e9", 2, ("blur_sigma must be a number in [0, 64]",)),
+    Case("chessboard-noise", "render {tmp}/o.png --chessboard 9x6 --noise -3", 2,
+         ("noise_sigma must be a finite number >= 0",)),
+    Case("pose-error-blur", "pose-error --out {tmp}/pe --blur 1e9", 2, ("blur_sigma must be a number in [0, 64]",)),
+    Case("tilt-horizon", "render {tmp}/o.png --tilt 90,0 --size 50", 2,
+         ("the optical axis does not point at the work plane",)),
+    Case("vectors-seed", "vectors {tmp}/v --seed -1", 2, ("seed must be an integer >= 0",)),
     Case("demo-engine", "demo --engines float,bogus --out {tmp}/d", 2, ("unknown engine 'bogus'",)),
     # paths: bad, unwritable, unknown extension
     Case("render-extension", "render {tmp}/out.txt", 2, ("unknown image extension '.txt'",)),
@@ -144,6 +168,30 @@ CASES = [
     Case("overlay-extension", "measure {plate} --overlay {tmp}/o.txt", 2, ("unknown image extension",)),
     Case("overlay-unwritable", "measure {plate} --overlay /proc/lirs/o.png", 2, ("cannot write image",)),
     Case("reference-cut", "measure {plate} --reference {cut}", 2, ("no whole part",)),
+    Case("sweep-out-file", "sweep --width 300 --height 300 --size 200 --step 120 --out {plate}", 2,
+         ("cannot write the sweep results to",)),
+    # unreadable inputs: images, references, matrices, configurations, scenes
+    Case("image-missing", "measure {tmp}/missing.png", 2, ("No such file or directory",)),
+    Case("image-truncated", "measure {truncated}", 2, ("(corrupt or not an image)",)),
+    Case("image-garbage", "measure {garbage}", 2, ("cannot decode image",)),
+    Case("image-zero-bytes", "measure {zero_bytes}", 2, ("is empty",)),
+    Case("reference-garbage", "measure {plate} --reference {garbage}", 2, ("cannot decode image",)),
+    Case("reference-blank", "measure {plate} --reference {blank}", 2, ("reference image has no whole part",)),
+    Case("remc-bad-json", "measure {plate} --remc {bad_json}", 2, ("is not valid JSON",)),
+    Case("remc-shape", "measure {plate} --remc {bad_shape}", 2, ("must be 3x3, not 2x2",)),
+    Case("remc-singular", "measure {plate} --remc {singular}", 2, ("singular or ill-conditioned",)),
+    Case("remc-missing", "measure {plate} --remc {tmp}/missing.json", 2, ("cannot read correction matrix",)),
+    Case("config-bad-json", "measure {plate} --config {bad_json}", 2, ("is not valid JSON",)),
+    Case("scene-bad-json", "sort --scene {bad_json}", 2, ("is not valid JSON",)),
+    # option syntax and ranges
+    Case("threshold-word", "measure {plate} --threshold lots", 2, ("--threshold takes a number 0..255 or otsu",)),
+    Case("threshold-register", "measure {plate} --threshold 300", 2, ("8-bit THRESHOLD register), not 300",)),
+    Case("cs-thr-range", "measure {plate} --cs-thr 1.5", 2, ("cs_thr must be a number in [0, 1], not 1.5",)),
+    Case("levels-one", "measure {plate} --levels 30", 2, ("--levels takes LO,HI",)),
+    Case("sweep-step-zero", "sweep --step 0", 2, ("a sweep needs step > 0",)),
+    Case("sweep-tilt-one", "sweep --tilt 5", 2, ("--tilt takes ALPHA,BETA in degrees, not '5'",)),
+    Case("sort-size-range", "sort --size-range a,b", 2, ("--size-range takes two sizes MIN,MAX",)),
+    Case("bench-repeats", "bench --repeats 0", 2, ("--repeats must be at least 1",)),
     # batches go on past a bad image and exit 2 at the end
     Case("batch", "measure {plate} {tmp}/missing.png {garbage} {ref} --json", 2,
          ("missing.png: No such file", "cannot decode image"), check_batch),
@@ -198,6 +246,15 @@ def files(tmp_path_factory):
     image("board", render_chessboard(aimed_at(CameraPose(width=1000, height=800)), (9, 6), 8.0)[0])
     f["garbage"] = d / "garbage.png"
     f["garbage"].write_bytes(b"not an image" * 20)
+    f["truncated"] = d / "truncated.png"
+    f["truncated"].write_bytes(f["plate"].read_bytes()[:2000])
+    f["zero_bytes"] = d / "zero_bytes.png"
+    f["zero_bytes"].write_bytes(b"")
+    image("blank", np.full((100, 120), 30, np.uint8))
+    for name, text in (("bad_json", "{matrix: [1, 2"), ("bad_shape", '{"matrix": [[1, 0], [0, 1]]}'),
+                       ("singular", "[[1, 2, 3], [2, 4, 6], [0, 0, 1]]")):
+        f[name] = d / f"{name}.json"
+        f[name].write_text(text)
     for name, text in (("alpha_text", '{"alpha_deg": "x"}'), ("iter_fraction", '{"iter_limit": 2.5}'),
                        ("area_null", '{"min_area": null}'), ("threshold_bool", '{"threshold": true}'),
                        ("cs_nan", '{"cs_thr": NaN}')):

@@ -41,19 +41,6 @@ def images(tmp_path_factory):
     cv2.imwrite(str(paths["two"]), two)
     paths["blank"] = d / "blank.png"
     cv2.imwrite(str(paths["blank"]), np.full((100, 120), 30, np.uint8))
-    good = paths["ref"].read_bytes()
-    paths["truncated"] = d / "truncated.png"
-    paths["truncated"].write_bytes(good[: len(good) // 3])
-    paths["garbage"] = d / "garbage.png"
-    paths["garbage"].write_bytes(b"this is not an image at all" * 10)
-    paths["empty"] = d / "empty.png"
-    paths["empty"].write_bytes(b"")
-    paths["bad_json"] = d / "bad.json"
-    paths["bad_json"].write_text("{matrix: [1, 2")
-    paths["bad_shape"] = d / "shape.json"
-    paths["bad_shape"].write_text(json.dumps({"matrix": [[1, 0], [0, 1]]}))
-    paths["singular"] = d / "singular.json"
-    paths["singular"].write_text(json.dumps([[1, 2, 3], [2, 4, 6], [0, 0, 1]]))
     paths["identity"] = d / "identity.json"
     paths["identity"].write_text(json.dumps({"matrix": np.eye(3).tolist()}))
     return paths
@@ -100,35 +87,6 @@ def test_blank_image_reports_empty(images):
     doc = json.loads(r.stdout)
     assert doc["objects"] == [] and doc["status"] == ["empty"]
     assert "no part found" in lirs("measure", images["blank"]).stdout
-
-
-@pytest.mark.parametrize("args", [
-    ["measure", "MISSING"],
-    ["measure", "truncated"],
-    ["measure", "garbage"],
-    ["measure", "empty"],
-    ["measure", "ref", "--reference", "garbage"],
-    ["measure", "ref", "--reference", "blank"],
-    ["measure", "ref", "--remc", "bad_json"],
-    ["measure", "ref", "--remc", "bad_shape"],
-    ["measure", "ref", "--remc", "singular"],
-    ["measure", "ref", "--remc", "MISSING"],
-    ["measure", "ref", "--threshold", "lots"],
-    ["measure", "ref", "--threshold", "300"],
-    ["measure", "ref", "--cs-thr", "1.5"],
-    ["measure", "ref", "--levels", "30"],
-    ["measure", "ref", "--config", "bad_json"],
-    ["sweep", "--step", "0"],
-    ["sweep", "--tilt", "5"],
-    ["sweep", "--width", "300", "--height", "300", "--size", "200", "--step", "120", "--out", "ref"],
-    ["sort", "--scene", "bad_json"],
-    ["sort", "--size-range", "a,b"],
-    ["bench", "--repeats", "0"],
-])
-def test_bad_input_is_one_line_and_exit_2(images, tmp_path, args):
-    resolved = [str(images[a]) if a in images else str(tmp_path / "nothing.png") if a == "MISSING" else a
-                for a in args]
-    assert_clean_error(lirs(*resolved))
 
 
 def test_sweep_writes_csv_summary_and_plots(tmp_path):

@@ -71,11 +71,16 @@ def intrinsics(pose):
     return np.array([[k, 0.0, pose.u0], [0.0, k, pose.v0], [0.0, 0.0, 1.0]])
 
 
+MIN_AXIS_COS = math.cos(math.radians(89.0))
+
+
 def aimed_at(pose, x=0.0, y=0.0):
     """The pose moved parallel to the plane (same tz) so that its optical axis meets the plane at (x, y)."""
     d = rotation(pose)[2]                     # optical axis in world coordinates (third row of R)
-    if d[2] <= 0:
-        raise LirsError("the optical axis does not point at the work plane")
+    # nearer the horizon the camera stands so far away that the parts shrink to nothing (and cos(90) is not 0)
+    if d[2] <= MIN_AXIS_COS:
+        raise LirsError("the optical axis does not point at the work plane (tilt it less than 89 degrees "
+                        "from the plane's normal)")
     s = -pose.tz / d[2]
     return replace(pose, tx=x - s * d[0], ty=y - s * d[1])
 

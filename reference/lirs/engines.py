@@ -8,6 +8,7 @@ schema as the float reference, in full-image coordinates. Settings the core cann
 """
 
 import importlib
+import math
 
 import numpy as np
 
@@ -50,7 +51,8 @@ def registers(cfg, threshold=None):
         "CS_THR": round(cfg.cs_thr * 65536),
         "ISO_THR": round(cfg.iso_thr * 65536),
         "MIN_AREA": cfg.min_area,
-        "REF_ANGLE": round(cfg.ref_angle_deg / 360.0 * turn) % turn,
+        # fmod is exact: a large angle neither overflows nor loses its fraction
+        "REF_ANGLE": round(math.fmod(cfg.ref_angle_deg, 360.0) / 360.0 * turn) % turn,
     }
 
 

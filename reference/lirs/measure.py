@@ -162,7 +162,8 @@ def lirs_split(pts, cx, cy, area, axis, cfg, fractional):
 
 def measure_part(part, cfg, mode="binary", remc=None, levels=None, ref_deg=None):
     """Measure one Part (lirs.preprocess); returns the object dict of measure_image."""
-    ref_deg = cfg.ref_angle_deg if ref_deg is None else ref_deg
+    # reduced exactly first: direction - 1e20 would lose the direction
+    ref_deg = math.fmod(cfg.ref_angle_deg if ref_deg is None else ref_deg, 360.0)
     w = mass(part, cfg, mode, levels)
     pts = Points(w, part.origin, remc)
     m = (mom.raw_moments(w, *part.origin) if remc is None

@@ -85,6 +85,7 @@ def _placement(p):
 MAX_SIDE = 16384          # a larger frame's coverage map alone takes gigabytes
 SEED = Range(True, 0)
 _SIGMA = Range(False, 0.0)
+_BLUR = Range(False, 0.0, 64.0, limit="a wider blur washes out every part")
 _LEVEL = Range(True, 0, 255)
 
 
@@ -95,7 +96,7 @@ def _check(scene):
     for name in ("background", "foreground"):
         _LEVEL.check(name, getattr(scene, name))
     _SIGMA.check("noise_sigma", scene.noise_sigma)
-    _SIGMA.check("blur_sigma", scene.blur_sigma)
+    _BLUR.check("blur_sigma", scene.blur_sigma)
     SEED.check("seed", scene.seed)
     if scene.camera and (scene.camera.width, scene.camera.height) != (scene.width, scene.height):
         raise LirsError("the camera image size differs from the scene size")
@@ -174,6 +175,9 @@ def render(scene):
 def render_chessboard(camera, pattern=(9, 6), square_mm=10.0, background=30, foreground=220, noise_sigma=0.0,
                       blur_sigma=0.0, seed=0):
     """(uint8 image, truth) of a chessboard on white paper lying on the work plane (lirs.camera.chessboard)."""
+    _SIGMA.check("noise_sigma", noise_sigma)
+    _BLUR.check("blur_sigma", blur_sigma)
+    SEED.check("seed", seed)
     rings, corners = chessboard(camera, pattern[0], pattern[1], square_mm)
     cov = coverage(rings, camera.width, camera.height)
     image = compose(cov, background, foreground, noise_sigma, blur_sigma, seed)

@@ -64,9 +64,10 @@ class SweepSpec:
 class Progress:
     """A one-line progress bar on stderr (only on a terminal)."""
 
-    def __init__(self, total, label="", stream=sys.stderr, width=30):
-        self.total, self.label, self.stream, self.width = total, label, stream, width
-        self.enabled = stream.isatty()
+    def __init__(self, total, label="", stream=None, width=30):
+        # sys.stderr when called, not when imported: it may have been replaced since
+        self.total, self.label, self.stream, self.width = total, label, stream or sys.stderr, width
+        self.enabled = self.stream.isatty()
 
     def update(self, done):
         if self.enabled:

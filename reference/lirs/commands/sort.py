@@ -12,6 +12,8 @@ from .measure import add_engine_args, add_settings_args, measurer, settings
 def make_scene(args):
     if args.scene:
         return Scene.from_dict(jsonio.load(args.scene, "scene"))
+    if args.parts < 1:
+        raise LirsError("--parts must be at least 1")
     shapes = args.shapes.split(",") if args.shapes else SHAPE_NAMES
     unknown = [s for s in shapes if s not in SHAPE_NAMES]
     if unknown:

@@ -4,6 +4,7 @@
 from ..fixed.cases import suite
 from ..fixed.params import Params
 from ..fixed.vectors import write_case
+from ..scene import SEED
 
 
 def register(sub):
@@ -17,6 +18,7 @@ def register(sub):
 
 
 def run(args):
+    SEED.check("seed", args.seed)
     params = Params()
     total = 0
     for name, events in suite(args.suite, args.seed, params).items():

@@ -117,8 +117,25 @@ module lirs_core #(
         .desc_ref_angle(desc_ref_angle),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
+    // The post-frame stage's clock. The Verilator harness (lirs.engine_rtl) defines LIRS_SIM_IDLE_GATE so
+    // that a stage waiting for a frame costs no simulation time: 16 cycles after STATUS went idle no state
+    // of the stage that a later record or cycle depends on changes any more, so its clock stops until a
+    // descriptor or a reset comes (a clock gate: enable latched while clk is low). Records and cycle
+    // counts are the same either way (tests/test_cpp_engines.py); synthesis and the cocotb benches
+    // clock the stage with clk.
+    wire post_clk;
+`ifdef LIRS_SIM_IDLE_GATE
+    reg  [4:0] idle_n;
+    reg        post_run;
+    always @(posedge clk) idle_n <= (busy || rst) ? 5'd0 : idle_n + {4'd0, !idle_n[4]};
+    always @(negedge clk) post_run <= !idle_n[4] || desc_valid || rst;
+    assign post_clk = clk & post_run;
+`else
+    assign post_clk = clk;
+`endif
+
     post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) post (
-        .clk(clk), .rst(rst),
+        .clk(post_clk), .rst(rst),
         .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),

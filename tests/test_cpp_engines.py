@@ -105,3 +105,20 @@ def test_engines_measure_a_scene_alike(engine):
     assert len(want) == 4 and sum(o["rotation_deg"] is not None for o in want) >= 2
     for w, g in zip(want, got):
         assert {k: v for k, v in g.items() if k != "core"} == {k: v for k, v in w.items() if k != "core"}
+
+
+def test_idle_clock_gate_changes_no_record_and_no_cycle(quick_suite):
+    """The harness stops the post-frame stage's clock while the stage idles (rtl/lirs_core.v). The core
+    clocked throughout, as synthesis builds it, gives the same records, latencies and cycle counts, also
+    with a stalling record sink."""
+    folder, counts = quick_suite
+    exes = engine_rtl.runner(Params()), engine_rtl.runner(Params(), idle_gate=False)
+    for name in counts:
+        for stall in ("0", "40"):
+            runs = [subprocess.run([str(exe), "--backpressure", stall, "--seed", "7", str(folder / f"{name}.vec")],
+                                   capture_output=True, text=True) for exe in exes]
+            assert [r.returncode for r in runs] == [0, 0], runs[0].stderr + runs[1].stderr
+            assert runs[0].stdout == runs[1].stdout
+            cycles = [re.search(r"records, \d+ beats in \d+ cycles \(\d+ input stalls\)", r.stderr)[0] for r in runs]
+            assert cycles[0] == cycles[1]
+    assert runs[0].stdout.count("latency") == counts[name]

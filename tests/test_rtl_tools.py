@@ -24,14 +24,20 @@ def gflags(p):
     return [f"-G{k}={v}" for k, v in zip(("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES"), p)]
 
 
-def verilator_lint(p):
-    cmd = ["verilator", "--lint-only", "-Wall", *synth.CORE_INCLUDES, "--top-module", "lirs_core", *gflags(p), *synth.CORE_SOURCES]
+def verilator_lint(p, *defines):
+    cmd = ["verilator", "--lint-only", "-Wall", *defines, *synth.CORE_INCLUDES, "--top-module", "lirs_core", *gflags(p),
+           *synth.CORE_SOURCES]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=engine_rtl.verilator_env())
 
 
 @pytest.mark.parametrize("p", PARAMS, ids=lambda p: "x".join(map(str, p)))
 def test_verilator_wall_clean(p):
     done = verilator_lint(p)
+    assert done.returncode == 0 and "%Warning" not in done.stderr, done.stderr
+
+
+def test_verilator_wall_clean_with_the_harness_clock_gate():
+    done = verilator_lint(PARAMS[0], "-DLIRS_SIM_IDLE_GATE")
     assert done.returncode == 0 and "%Warning" not in done.stderr, done.stderr
 
 

@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """The RTL core under Verilator as an engine: sim/lirs_harness.cpp replays cases at one beat per clock.
 
-`runner(params)` verilates the core (rtl/*.v, rtl/post/*.v) with the harness into build/rtl/<params>/ (again only when a source
-is newer than the binary); `run_events(events, params)` returns the record words of every frame and,
-per record, the post-frame latency in clock cycles.
+`runner(params)` verilates the core (rtl/*.v, rtl/post/*.v) with the harness into build/rtl/<params>/ (again
+only when a source is newer than the binary), with the post-frame stage's clock stopped while it idles
+(LIRS_SIM_IDLE_GATE, rtl/lirs_core.v); `runner(params, idle_gate=False)` builds the core as synthesis sees
+it. `run_events(events, params)` returns the record words of every frame and, per record, the post-frame
+latency in clock cycles.
 
     python -m lirs.engine_rtl [--check] CASE.vec ...      build if needed and replay cases
 """
@@ -37,19 +39,20 @@ def verilator_env():
             "MAKEFLAGS": MAKEFLAGS}
 
 
-def build_dir(params):
-    return ROOT / "build" / "rtl" / f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+def build_dir(params, idle_gate=True):
+    name = f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+    return ROOT / "build" / "rtl" / (name if idle_gate else name + "-clocked")
 
 
-def runner(params=None):
+def runner(params=None, idle_gate=True):
     """Path of the harness binary for params, verilated and compiled when missing or stale."""
     params = params or Params()
-    with build_lock(build_dir(params)):
-        return build(params)
+    with build_lock(build_dir(params, idle_gate)):
+        return build(params, idle_gate)
 
 
-def build(params):
-    out = build_dir(params)
+def build(params, idle_gate):
+    out = build_dir(params, idle_gate)
     exe = out / "lirs_rtl"
     rtl = [ROOT / s for s in CORE_SOURCES]
     sources = rtl + sorted(RTL.glob("**/*.vh")) + [HARNESS, ROOT / "hls" / "lirs_vectors.h"]
@@ -57,7 +60,7 @@ def build(params):
         return exe
     defines = " ".join(f"-DLIRS_{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES"))
     cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O3", "--x-assign", "fast", "--x-initial", "fast",
-           "-Wno-fatal", "--top-module", "lirs_core", *(f"-I{ROOT / d}" for d in CORE_DIRS), "--Mdir", str(out), "-o", "lirs_rtl",
+           "-Wno-fatal", *(["-DLIRS_SIM_IDLE_GATE"] if idle_gate else []), "--top-module", "lirs_core", *(f"-I{ROOT / d}" for d in CORE_DIRS), "--Mdir", str(out), "-o", "lirs_rtl",
            "-CFLAGS", f"-O3 -march=native -I{ROOT / 'hls'} {defines}"]
     cmd += [f"-G{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")]
     cmd += [str(s) for s in rtl] + [str(HARNESS)]

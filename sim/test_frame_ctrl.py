@@ -11,7 +11,7 @@ W_f, H_f and latched registers. DROPPED and in_frame are checked after every bea
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import RisingEdge
+from cocotb.triggers import FallingEdge, RisingEdge, Timer
 
 import simlib
 import stream_tb as tb
@@ -124,10 +124,10 @@ async def settled(dut, side, model, hold):
                       f"{len(model.frames)} frames")
 
 
-async def run_scenario(dut, rng, plan, idle=0.3, hold=6, small=(40, 24), segs=()):
-    """segs (play segments) first, then a video_scenario of plan."""
+async def run_scenario(dut, rng, plan, idle=0.3, hold=6, small=(40, 24), segs=(), model=None):
+    """segs (play segments) first, then a video_scenario of plan; model: the golden model so far."""
     p = tb.params()
-    model = tb.Model(p)
+    model = model or tb.Model(p)
     side = Side(dut, rng, hold)
     task = cocotb.start_soon(side.run())
     video = tb.Video(dut, rng, idle, bank_wait(hold))
@@ -201,6 +201,37 @@ async def frames_at_the_limits(dut):
     await start(dut)
     model, _ = await run_scenario(dut, rng, [None] * 4, segs=tb.edge_segments(rng, p))
     tb.check_edge_frames(model.frames, p)
+
+
+@cocotb.test()
+async def frame_id_wraps(dut):
+    """The 16-bit frame id wraps from 0xFFFF to 0: one-beat frames up to shortly before the wrap, then
+    random frames (every fault but reset) across it, each slot against the model."""
+    rng = tb.make_rng(dut, "frame_id_wraps")
+    p = tb.params()
+    await start(dut)
+    model = tb.Model(p)
+    model.write({"FRAME_H": 1})
+    tb.drive_regs(dut, model.ctrl.regs)
+    # n one-beat frames, one a clock: next_free stays high, so no SOF waits and n clocks take n beats;
+    # one bank will do, the id counter does not depend on it
+    n = 0x10000 - 12
+    await FallingEdge(dut.clk)
+    dut.s_axis_video_tdata.value = 255
+    dut.s_axis_video_tuser.value = 1
+    dut.s_axis_video_tlast.value = 1
+    dut.s_axis_video_tvalid.value = 1
+    await Timer(n * tb.CLK_NS, "ns")
+    dut.s_axis_video_tvalid.value = 0
+    await tb.cycles(dut, 4)
+    assert int(dut.desc_frame_id.value) == n - 1, f"frame id {int(dut.desc_frame_id.value)} after {n} frames"
+    assert int(dut.dropped.value) == 0 and not dut.in_frame.value
+    # fewer than 2^16 frames so far, so the model's next id is n (feeding it the n frames takes 13 s)
+    model.ctrl.frame_id = n
+    plan = tb.fault_plan(rng, 24, [f for f in tb.FAULTS if f != "reset"], rate=0.3)
+    model, _ = await run_scenario(dut, rng, plan, model=model)
+    ids = [w["frame_id"] for w in model.frames]
+    assert ids[0] == n and 0xFFFF in ids and ids[ids.index(0xFFFF) + 1] == 0, ids
 
 
 @cocotb.test(skip=simlib.level() != "full")

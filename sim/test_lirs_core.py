@@ -13,12 +13,13 @@ import os
 
 import cocotb
 import pytest
-from cocotb.triggers import Timer, with_timeout
+from cocotb.triggers import Event, FallingEdge, RisingEdge, Timer, with_timeout
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster, AxiStreamBus, AxiStreamSink
 
 import simlib
 import stream_tb as tb
-from lirs.fixed.cases import fault_cases, frame_events, gray_frame, random_config, random_frames, scene_frames
+from lirs.fixed.cases import (fault_cases, frame_events, gray_frame, random_config, random_frames, random_part,
+                              scene_frames)
 from lirs.fixed.core import Core
 from lirs.fixed.layout import REGS, RECORD_WORDS
 from lirs.fixed.params import Params
@@ -129,6 +130,127 @@ async def records_equal_the_model(dut):
     assert await axil_access(axil.read_dword(REGS["DROPPED"][0])) == model.dropped
     assert await axil_access(axil.read_dword(REGS["FRAMES"][0])) == len(expected) - since_reset
     dut._log.info(f"{len(expected)} records equal the model")
+
+
+class RecordPort:
+    """The record sink, its tready under the test's control: it takes words while fewer than limit
+    have come (None: no limit); it wakes at tvalid."""
+
+    def __init__(self, dut):
+        self.dut, self.limit, self.words = dut, None, []           # words: (tdata, tlast)
+        self.more = Event()
+        dut.m_axis_rec_tready.value = 0
+        cocotb.start_soon(self.run())
+
+    def allow(self, limit):
+        self.limit = limit
+        self.more.set()
+
+    def records(self, start=0):
+        out, cur = [], []
+        for word, last in self.words[start:]:
+            cur.append(word)
+            if last:
+                out.append(cur)
+                cur = []
+        return out + ([cur] if cur else [])
+
+    async def run(self):
+        dut = self.dut
+        while True:
+            if dut.m_axis_rec_tvalid.value != 1:
+                await RisingEdge(dut.m_axis_rec_tvalid)
+            await FallingEdge(dut.clk)
+            if self.limit is not None and len(self.words) >= self.limit:
+                dut.m_axis_rec_tready.value = 0
+                self.more.clear()
+                await self.more.wait()
+                continue
+            dut.m_axis_rec_tready.value = 1
+            await RisingEdge(dut.clk)
+            if dut.m_axis_rec_tvalid.value == 1:
+                self.words.append((int(dut.m_axis_rec_tdata.value), int(dut.m_axis_rec_tlast.value)))
+
+
+@cocotb.test()
+async def reset_while_a_record_leaves(dut):
+    """A reset while a record leaves (the sink stopped after its first words), the next frame closed
+    behind it and a third one streaming: none of the three gives a record or a word more (SPEC 3.1.1),
+    FRAMES, DROPPED and STATUS read 0, and the next frames give the model's records from frame id 0."""
+    rng = tb.make_rng(dut, "reset_while_a_record_leaves")
+    p = core_params()
+    await tb.start_clock(dut)
+    axil = AxiLiteMaster(AxiLiteBus.from_prefix(dut, "s_axil"), dut.clk, dut.rst)
+    port = RecordPort(dut)
+    bound = 2 * latency_bound(p)
+    video = tb.Video(dut, rng, 0.1, bound)
+    model = Core(p)
+    expected = []
+
+    def frame():
+        h, w = (int(rng.integers(6, min(32, n) + 1)) for n in (p.MAX_H, p.MAX_W))
+        regs = random_config(rng, p, h)
+        return frame_events(gray_frame(rng, random_part(rng, w, h), regs), regs)
+
+    async def play(events, beats=None):
+        """Register writes and beats (the first `beats` of them if given) to the core and the model."""
+        for ev in events:
+            if ev[0] == "write":
+                await axil_access(axil.write_dword(REGS[ev[1]][0], ev[2]))
+                model.write(ev[1], ev[2])
+            else:
+                data, user, last = (a[:beats] for a in ev[1:])
+                await video.send(data, user, last)
+                expected.extend(r.words for r in model.feed(data, user, last))
+
+    async def read(name):
+        return await axil_access(axil.read_dword(REGS[name][0]))
+
+    async def wait_words(n):
+        for _ in range(bound // 64 + 1):
+            if len(port.words) >= n:
+                return
+            await Timer(64 * tb.CLK_NS, "ns")
+        assert len(port.words) >= n, f"{len(port.words)} record words after {bound} cycles, want {n}"
+
+    # one record out, the next stopped after k words with tvalid high, one frame behind it, one open
+    k = int(rng.integers(1, RECORD_WORDS))
+    port.allow(RECORD_WORDS + k)
+    await play([("beats",) + tb.junk(rng, int(rng.integers(1, 6)))])
+    for _ in range(3):
+        await play(frame())
+    f3 = frame()
+    await play(f3, int(rng.integers(2, len(f3[-1][1]))))
+    await wait_words(RECORD_WORDS + k)
+    await tb.wait_for(dut, lambda: dut.m_axis_rec_tvalid.value == 1, 16, "the record's next word")
+    assert len(expected) == 3, "the model closed three frames"
+    # up to about one post-frame program (33 000 cycles): the frame behind in work or its record done
+    await Timer(int(rng.integers(0, 50000)) * tb.CLK_NS, "ns")
+    assert port.records() == [expected[0], expected[1][:k]], "the words before the reset"
+    assert [await read(r) for r in ("FRAMES", "DROPPED")] == [1, model.dropped] and model.dropped
+    assert await read("STATUS") == 3, "a frame streams and the post-frame stage is busy"
+
+    await tb.reset(dut, int(rng.integers(1, 4)))
+    model.reset()
+    expected.clear()
+    await tb.cycles(dut, 1)
+    assert not dut.m_axis_rec_tvalid.value, "a record word after the reset"
+    assert [await read(r) for r in ("FRAMES", "DROPPED", "STATUS")] == [0, 0, 0], "FRAMES, DROPPED, STATUS"
+    before = len(port.words)
+    port.allow(None)
+    for _ in range(2):
+        await play(frame())
+    await wait_words(before + 2 * RECORD_WORDS)
+    await Timer(8 * tb.CLK_NS, "ns")
+    got = port.records(before)
+    assert got == expected, "the records after the reset"
+    assert [r[0] >> 16 for r in got] == [0, 1], "frame ids after the reset"
+    assert [await read(r) for r in ("FRAMES", "DROPPED")] == [2, model.dropped]
+    for _ in range(bound // AXIL_CYCLES + 1):
+        if not await read("STATUS"):
+            break
+    else:
+        assert False, f"STATUS not idle {bound} cycles after the last record"
 
 
 @pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES", [(2048, 2048, 4096, 2), (64, 48, 40, 3)])

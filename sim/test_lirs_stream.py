@@ -11,7 +11,9 @@ side takes to free a bank (stream_tb.bank_wait).
 """
 
 import cocotb
+import numpy as np
 import pytest
+from cocotb.triggers import FallingEdge, Timer
 
 import simlib
 import stream_tb as tb
@@ -118,6 +120,72 @@ async def frames_at_the_limits(dut):
     await start(dut)
     model, _ = await run_scenario(dut, rng, [None] * 4, segs=tb.edge_segments(rng, p))
     tb.check_edge_frames(model.frames, p)
+
+
+@cocotb.test()
+async def line_count_saturates(dut):
+    """Frames of more than 65535 lines with FRAME_H = 0 (the next SOF closes them): the line count
+    saturates at 65535, so no line past MAX_H is taken, not even after 65536 lines; H_f = MAX_H and
+    oversize. A frame of one-pixel lines, one of two-pixel lines with one-pixel lines in the middle
+    (bad_line) and a cut last line, then a small frame."""
+    rng = tb.make_rng(dut, "line_count_saturates")
+    p = tb.params()
+    await start(dut)
+    model = tb.Model(p)
+    regs = tb.random_regs(rng, 0)
+    regs["THRESHOLD"] = max(1, regs["THRESHOLD"])            # at 0 every pixel is part
+    thr, pol = regs["THRESHOLD"], regs["CTRL"]
+    model.write(regs)
+    tb.drive_regs(dut, model.ctrl.regs)
+    post = tb.PostSide(dut, rng, FIELDS, ready=1.0, hold=0)
+    task = cocotb.start_soon(post.run())
+    limit = tb.bank_wait(p, 1.0, 0)
+    video = tb.Video(dut, rng, 0.0, limit)
+
+    async def send(data, user, last):
+        await video.send(data, user, last)
+        model.feed(data, user, last)
+
+    async def settle():
+        await tb.wait_for(dut, lambda: len(post.got) >= len(model.frames) and not dut.desc_valid.value,
+                          2 * limit, f"{len(model.frames)} descriptors")
+
+    async def hold_line(n, d):
+        """n one-pixel lines of pixel d, one beat a clock held on the port (no beat inside a frame
+        waits). No frame closes meanwhile, so PostSide, which polls every clock, sleeps."""
+        nonlocal task
+        await settle()
+        task.cancel()
+        await FallingEdge(dut.clk)
+        dut.s_axis_video_tdata.value, dut.s_axis_video_tuser.value = d, 0
+        dut.s_axis_video_tlast.value, dut.s_axis_video_tvalid.value = 1, 1
+        await Timer(n * tb.CLK_NS, "ns")
+        dut.s_axis_video_tvalid.value = 0
+        model.feed(np.full(n, d, np.uint8), np.zeros(n, bool), np.ones(n, bool))
+        task = cocotb.start_soon(post.run())
+
+    def lines(n, width, part):
+        """n lines of width pixels, part pixels with probability part."""
+        return list(tb.grey(rng, (rng.random((n, width)) < part) ^ bool(pol), thr))
+
+    total, head, tail = 0x10000 + 2, p.MAX_H + 2, 4
+    for width in (1, 2):
+        await send(*tb.frame_beats(lines(head, width, 0.5)))
+        await hold_line(total - head - tail, int(rng.integers(0, 256)))
+        # the last lines, mostly part pixels: a counter that wrapped would take them
+        end = lines(tail, width, 0.8) + (lines(1, 1, 0.8) if width == 2 else [])
+        data, user, last = tb.frame_beats(end, cut=width == 2)
+        await send(data, np.zeros_like(user), last)
+    await send(*tb.frame_beats(list(tb.picture(rng, 3, 4, thr, pol))))
+    await send(np.zeros(1, np.uint8), np.ones(1, bool), np.zeros(1, bool))
+    await settle()
+    task.cancel()
+    await tb.check_counters(dut, model)
+    tb.check_post(post.got, model.frames, FIELDS)
+    assert video.bad_stalls == 0, "a beat other than a SOF was stalled"
+    flags = [{name for name in ("bad_line", "oversize") if w["flags"] >> FLAGS[name] & 1} for w in model.frames]
+    assert flags == [{"oversize"}, {"bad_line", "oversize"}, set()], flags
+    assert [w["height"] for w in model.frames[:2]] == [p.MAX_H] * 2
 
 
 PARAMS = [(16, 16, 8), (64, 48, 4095), (2048, 2048, 4096)]

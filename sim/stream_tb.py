@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 from cocotb.clock import Clock
-from cocotb.triggers import FallingEdge, RisingEdge
+from cocotb.triggers import FallingEdge, RisingEdge, Timer
 
 import simlib
 from lirs.fixed.cases import random_part
@@ -87,6 +87,16 @@ async def reset(dut, cycles=3):
 async def cycles(dut, n):
     for _ in range(n):
         await RisingEdge(dut.clk)
+
+
+async def hold_beat(dut, n, data, user, last):
+    """One beat held valid on the video port for n clocks: n beats where tready stays high, and one
+    timer instead of n clock waits (the long tests' frames)."""
+    await FallingEdge(dut.clk)
+    dut.s_axis_video_tdata.value, dut.s_axis_video_tuser.value = data, user
+    dut.s_axis_video_tlast.value, dut.s_axis_video_tvalid.value = last, 1
+    await Timer(n * CLK_NS, "ns")
+    dut.s_axis_video_tvalid.value = 0
 
 
 # ---------------------------------------------------------------------------------------------

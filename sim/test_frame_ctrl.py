@@ -11,7 +11,7 @@ W_f, H_f and latched registers. DROPPED and in_frame are checked after every bea
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import FallingEdge, RisingEdge, Timer
+from cocotb.triggers import RisingEdge
 
 import simlib
 import stream_tb as tb
@@ -216,13 +216,7 @@ async def frame_id_wraps(dut):
     # n one-beat frames, one a clock: next_free stays high, so no SOF waits and n clocks take n beats;
     # one bank will do, the id counter does not depend on it
     n = 0x10000 - 12
-    await FallingEdge(dut.clk)
-    dut.s_axis_video_tdata.value = 255
-    dut.s_axis_video_tuser.value = 1
-    dut.s_axis_video_tlast.value = 1
-    dut.s_axis_video_tvalid.value = 1
-    await Timer(n * tb.CLK_NS, "ns")
-    dut.s_axis_video_tvalid.value = 0
+    await tb.hold_beat(dut, n, 255, 1, 1)
     await tb.cycles(dut, 4)
     assert int(dut.desc_frame_id.value) == n - 1, f"frame id {int(dut.desc_frame_id.value)} after {n} frames"
     assert int(dut.dropped.value) == 0 and not dut.in_frame.value

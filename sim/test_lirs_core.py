@@ -76,6 +76,23 @@ async def axil_access(coro):
     return await with_timeout(coro, AXIL_CYCLES * tb.CLK_NS, "ns")
 
 
+async def wait_count(items, n, bound, what):
+    """len(items) reaches n within bound cycles (checked every 64: the post-frame stage is slow)."""
+    for _ in range(bound // 64 + 1):
+        if len(items) >= n:
+            return
+        await Timer(64 * tb.CLK_NS, "ns")
+    assert len(items) >= n, f"{len(items)} {what} after {bound} cycles, want {n}"
+
+
+async def wait_status(axil, mask, bound, what):
+    """STATUS & mask reads 0 within bound cycles."""
+    for _ in range(bound // AXIL_CYCLES + 1):
+        if not await axil_access(axil.read_dword(REGS["STATUS"][0])) & mask:
+            return
+    assert False, f"{what} {bound} cycles after the last record"
+
+
 @cocotb.test()
 async def records_equal_the_model(dut):
     rng = tb.make_rng(dut, "lirs_core")
@@ -94,21 +111,10 @@ async def records_equal_the_model(dut):
     cocotb.start_soon(receive(sink, records))
     events, expected, counts, model = stimulus(rng, p)
 
-    async def wait_records(n):
-        for _ in range(bound // 64 + 1):
-            if len(records) >= n:
-                return
-            await Timer(64 * tb.CLK_NS, "ns")
-        assert len(records) >= n, f"{len(records)} records after {bound} cycles, want {n}"
-
     async def settle(n):
         """n records out, the post-frame stage idle (STATUS bit 1), and not one record more."""
-        await wait_records(n)
-        for _ in range(bound // AXIL_CYCLES + 1):
-            if not await axil_access(axil.read_dword(REGS["STATUS"][0])) & 2:
-                break
-        else:
-            assert False, f"post-frame stage still busy {bound} cycles after record {n}"
+        await wait_count(records, n, bound, "records")
+        await wait_status(axil, 2, bound, "post-frame stage still busy")
         await Timer(8 * tb.CLK_NS, "ns")
         assert len(records) == n, f"{len(records)} records, want {n}"
 
@@ -206,13 +212,6 @@ async def reset_while_a_record_leaves(dut):
     async def read(name):
         return await axil_access(axil.read_dword(REGS[name][0]))
 
-    async def wait_words(n):
-        for _ in range(bound // 64 + 1):
-            if len(port.words) >= n:
-                return
-            await Timer(64 * tb.CLK_NS, "ns")
-        assert len(port.words) >= n, f"{len(port.words)} record words after {bound} cycles, want {n}"
-
     # one record out, the next stopped after k words with tvalid high, one frame behind it, one open
     k = int(rng.integers(1, RECORD_WORDS))
     port.allow(RECORD_WORDS + k)
@@ -221,7 +220,7 @@ async def reset_while_a_record_leaves(dut):
         await play(frame())
     f3 = frame()
     await play(f3, int(rng.integers(2, len(f3[-1][1]))))
-    await wait_words(RECORD_WORDS + k)
+    await wait_count(port.words, RECORD_WORDS + k, bound, "record words")
     await tb.wait_for(dut, lambda: dut.m_axis_rec_tvalid.value == 1, 16, "the record's next word")
     assert len(expected) == 3, "the model closed three frames"
     # up to about one post-frame program (33 000 cycles): the frame behind in work or its record done
@@ -240,17 +239,13 @@ async def reset_while_a_record_leaves(dut):
     port.allow(None)
     for _ in range(2):
         await play(frame())
-    await wait_words(before + 2 * RECORD_WORDS)
+    await wait_count(port.words, before + 2 * RECORD_WORDS, bound, "record words")
     await Timer(8 * tb.CLK_NS, "ns")
     got = port.records(before)
     assert got == expected, "the records after the reset"
     assert [r[0] >> 16 for r in got] == [0, 1], "frame ids after the reset"
     assert [await read(r) for r in ("FRAMES", "DROPPED")] == [2, model.dropped]
-    for _ in range(bound // AXIL_CYCLES + 1):
-        if not await read("STATUS"):
-            break
-    else:
-        assert False, f"STATUS not idle {bound} cycles after the last record"
+    await wait_status(axil, 0xFFFFFFFF, bound, "STATUS not idle")
 
 
 @pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES", [(2048, 2048, 4096, 2), (64, 48, 40, 3)])

@@ -13,7 +13,6 @@ side takes to free a bank (stream_tb.bank_wait).
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import FallingEdge, Timer
 
 import simlib
 import stream_tb as tb
@@ -156,11 +155,7 @@ async def line_count_saturates(dut):
         nonlocal task
         await settle()
         task.cancel()
-        await FallingEdge(dut.clk)
-        dut.s_axis_video_tdata.value, dut.s_axis_video_tuser.value = d, 0
-        dut.s_axis_video_tlast.value, dut.s_axis_video_tvalid.value = 1, 1
-        await Timer(n * tb.CLK_NS, "ns")
-        dut.s_axis_video_tvalid.value = 0
+        await tb.hold_beat(dut, n, d, 0, 1)
         model.feed(np.full(n, d, np.uint8), np.zeros(n, bool), np.ones(n, bool))
         task = cocotb.start_soon(post.run())
 

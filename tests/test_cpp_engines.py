@@ -121,4 +121,4 @@ def test_idle_clock_gate_changes_no_record_and_no_cycle(quick_suite):
             assert runs[0].stdout == runs[1].stdout
             cycles = [re.search(r"records, \d+ beats in \d+ cycles \(\d+ input stalls\)", r.stderr)[0] for r in runs]
             assert cycles[0] == cycles[1]
-    assert runs[0].stdout.count("latency") == counts[name]
+            assert runs[0].stdout.count("latency") == counts[name]

@@ -89,15 +89,19 @@ _BLUR = Range(False, 0.0, 64.0, limit="a wider blur washes out every part")
 _LEVEL = Range(True, 0, 255)
 
 
+def _check_noise(noise_sigma, blur_sigma, seed):
+    _SIGMA.check("noise_sigma", noise_sigma)
+    _BLUR.check("blur_sigma", blur_sigma)
+    SEED.check("seed", seed)
+
+
 def _check(scene):
     side = Range(True, 1, MAX_SIDE)
     side.check("width", scene.width)
     side.check("height", scene.height)
     for name in ("background", "foreground"):
         _LEVEL.check(name, getattr(scene, name))
-    _SIGMA.check("noise_sigma", scene.noise_sigma)
-    _BLUR.check("blur_sigma", scene.blur_sigma)
-    SEED.check("seed", scene.seed)
+    _check_noise(scene.noise_sigma, scene.blur_sigma, scene.seed)
     if scene.camera and (scene.camera.width, scene.camera.height) != (scene.width, scene.height):
         raise LirsError("the camera image size differs from the scene size")
     reach = 10.0 * max(scene.width, scene.height)        # farther or larger parts cannot be shown
@@ -175,9 +179,7 @@ def render(scene):
 def render_chessboard(camera, pattern=(9, 6), square_mm=10.0, background=30, foreground=220, noise_sigma=0.0,
                       blur_sigma=0.0, seed=0):
     """(uint8 image, truth) of a chessboard on white paper lying on the work plane (lirs.camera.chessboard)."""
-    _SIGMA.check("noise_sigma", noise_sigma)
-    _BLUR.check("blur_sigma", blur_sigma)
-    SEED.check("seed", seed)
+    _check_noise(noise_sigma, blur_sigma, seed)
     rings, corners = chessboard(camera, pattern[0], pattern[1], square_mm)
     cov = coverage(rings, camera.width, camera.height)
     image = compose(cov, background, foreground, noise_sigma, blur_sigma, seed)

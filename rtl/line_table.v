@@ -2,9 +2,9 @@
 `default_nettype none
 // line_table (SPEC 3.4): run extraction into a double-buffered table, and the bank allocator.
 //
-// Each bank holds a run table of MAX_RUNS x {y, xb, xa} in raster order, one simple dual-port RAM.
-// Separate RAMs per bank take the two writes of a SOF beat that cuts the open line of the previous
-// frame (other bank) and opens a one-pixel line of its own.
+// Each bank holds a run table of MAX_RUNS x {y, xb, xa} in raster order, one RAM, single-port (SINGLE:
+// written while the bank streams, read while the post-frame stage holds it). A RAM per bank takes the
+// two writes of a SOF beat that cuts the previous frame's open line and opens a one-pixel line.
 //
 // Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (three
 // cycles after the close event, when the last writes of moment_acc and of this table are done)
@@ -138,7 +138,7 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
             end
 
             wire [YW+2*XW-1:0] q_run;
-            sdp_ram #(.DEPTH(MAX_RUNS), .DW(YW + 2 * XW)) run_ram (
+            sdp_ram #(.DEPTH(MAX_RUNS), .DW(YW + 2 * XW), .SINGLE(1)) run_ram (
                 .clk(clk), .we(store), .waddr(n_runs[AW-1:0]), .wdata(run),
                 .raddr(rd_addr[AW-1:0]), .rdata(q_run));
         end

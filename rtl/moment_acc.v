@@ -49,11 +49,37 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     output wire [YW-1:0]   desc_ymin;
     output wire [YW-1:0]   desc_ymax;
 
+    // Stage 1 registers the event and which frames closed; stage 2 steps the terms and adds the
+    // pixel's terms to the accumulators and the bounding box.
+    reg                t_clr, t_hit, t_pix, t_eol, t_old, t_cur;
+    reg [XW-1:0]       t_x;
+    reg [YW-1:0]       t_y;
+    always @(posedge clk) begin
+        if (rst) begin
+            t_clr <= 1'b0;
+            t_hit <= 1'b0;
+            t_pix <= 1'b0;
+            t_eol <= 1'b0;
+            t_old <= 1'b0;
+            t_cur <= 1'b0;
+        end else begin
+            t_clr <= ev_sof;
+            t_hit <= ev_part;
+            t_pix <= ev_pix;
+            t_eol <= ev_eol;
+            t_old <= ev_close[~ev_bank];           // a SOF closed the frame before its own
+            t_cur <= ev_close[ev_bank];            // the event's own frame closed
+        end
+        t_x <= ev_x;
+        t_y <= ev_y;
+    end
+
     // Terms of the current line: y^2 += 2y+1, 2y+1 += 2; y^3 += 3y^2+3y+1, 3y^2+3y+1 += 6y+6,
     // 6y+6 += 6, stepped at each line end. Terms of the current pixel: x^2 and x^3 in the same way,
     // xy += y, x^2 y += (2x+1) y, (2x+1) y += 2y, x y^2 += y^2, stepped at each accepted pixel; a
     // line end loads the next line's first pixel (x = 0). A SOF pixel's own terms are not used (it
     // is pixel (0, 0): it only counts in m00); the SOF loads the next pixel, (1, 0) or (0, 1).
+    // The registers hold the terms of the pixel in stage 2 until its event steps them.
     reg [2*YW-1:0]    y2;
     reg [YW:0]        dy2;
     reg [3*YW-1:0]    y3;
@@ -69,71 +95,36 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     reg [XW+YW:0]     dx2y;
     reg [XW+2*YW-1:0] xy2;
     always @(posedge clk) begin
-        if (ev_eol & ev_sof) begin                // line 0 was one pixel: next is (0, 1)
+        if (t_eol & t_clr) begin                  // line 0 was one pixel: next is (0, 1)
             y2 <= 1; dy2 <= 3; y3 <= 1; dy3 <= 7; ddy3 <= 12;
-        end else if (ev_eol) begin
+        end else if (t_eol) begin
             y2   <= y2 + {{(YW - 1){1'b0}}, dy2};
             dy2  <= dy2 + {{(YW - 1){1'b0}}, 2'd2};
             y3   <= y3 + {{(YW - 2){1'b0}}, dy3};
             dy3  <= dy3 + {{(YW - 1){1'b0}}, ddy3};
             ddy3 <= ddy3 + {{YW{1'b0}}, 3'd6};
-        end else if (ev_sof) begin
+        end else if (t_clr) begin
             y2 <= 0; dy2 <= 1; y3 <= 0; dy3 <= 1; ddy3 <= 6;
         end
 
-        if (ev_eol) begin
+        if (t_eol) begin
             x2 <= 0; dx2 <= 1; x3 <= 0; dx3 <= 1; ddx3 <= 6;
             xy <= 0; x2y <= 0; xy2 <= 0;
-            dx2y <= {{(XW + 1){1'b0}}, ev_y} + 1'b1;
-        end else if (ev_sof) begin
+            dx2y <= {{(XW + 1){1'b0}}, t_y} + 1'b1;
+        end else if (t_clr) begin
             x2 <= 1; dx2 <= 3; x3 <= 1; dx3 <= 7; ddx3 <= 12;
             xy <= 0; x2y <= 0; dx2y <= 0; xy2 <= 0;
-        end else if (ev_pix) begin
+        end else if (t_pix) begin
             x2   <= x2 + {{(XW - 1){1'b0}}, dx2};
             dx2  <= dx2 + {{(XW - 1){1'b0}}, 2'd2};
             x3   <= x3 + {{(XW - 2){1'b0}}, dx3};
             dx3  <= dx3 + {{(XW - 1){1'b0}}, ddx3};
             ddx3 <= ddx3 + {{XW{1'b0}}, 3'd6};
-            xy   <= xy + {{XW{1'b0}}, ev_y};
+            xy   <= xy + {{XW{1'b0}}, t_y};
             x2y  <= x2y + {{(XW - 1){1'b0}}, dx2y};
-            dx2y <= dx2y + {{XW{1'b0}}, ev_y, 1'b0};
+            dx2y <= dx2y + {{XW{1'b0}}, t_y, 1'b0};
             xy2  <= xy2 + {{XW{1'b0}}, y2};
         end
-    end
-
-    // Stage 1 registers the pixel's terms and which frames closed; stage 2 adds the terms to the
-    // accumulators and the bounding box. Each term fits its moment's width.
-    reg                t_clr, t_hit, t_old, t_cur;  // one flip-flop each, no gate before the enables
-    reg [XW-1:0]       t_x;
-    reg [YW-1:0]       t_y;
-    reg [2*XW-1:0]     t_x2;
-    reg [3*XW-1:0]     t_x3;
-    reg [XW+YW-1:0]    t_xy;
-    reg [2*XW+YW-1:0]  t_x2y;
-    reg [2*YW-1:0]     t_y2;
-    reg [XW+2*YW-1:0]  t_xy2;
-    reg [3*YW-1:0]     t_y3;
-    always @(posedge clk) begin
-        if (rst) begin
-            t_clr <= 1'b0;
-            t_hit <= 1'b0;
-            t_old <= 1'b0;
-            t_cur <= 1'b0;
-        end else begin
-            t_clr <= ev_sof;
-            t_hit <= ev_part;
-            t_old <= ev_close[~ev_bank];           // a SOF closed the frame before its own
-            t_cur <= ev_close[ev_bank];            // the event's own frame closed
-        end
-        t_x    <= ev_x;
-        t_y    <= ev_y;
-        t_x2   <= x2;
-        t_x3   <= x3;
-        t_xy   <= xy;
-        t_x2y  <= x2y;
-        t_y2   <= y2;
-        t_xy2  <= xy2;
-        t_y3   <= y3;
     end
 
     // One set of accumulators and one bounding box serve the open frame (pixels come one frame after
@@ -159,14 +150,14 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
         end else if (t_hit) begin
             a00 <= a00 + 1'b1;
             a10 <= a10 + {{(MW10 - XW){1'b0}}, t_x};
-            a20 <= a20 + {{(MW20 - 2 * XW){1'b0}}, t_x2};
-            a30 <= a30 + {{(MW30 - 3 * XW){1'b0}}, t_x3};
+            a20 <= a20 + {{(MW20 - 2 * XW){1'b0}}, x2};
+            a30 <= a30 + {{(MW30 - 3 * XW){1'b0}}, x3};
             a01 <= a01 + {{(MW01 - YW){1'b0}}, t_y};
-            a11 <= a11 + {{(MW11 - XW - YW){1'b0}}, t_xy};
-            a21 <= a21 + {{(MW21 - 2 * XW - YW){1'b0}}, t_x2y};
-            a02 <= a02 + {{(MW02 - 2 * YW){1'b0}}, t_y2};
-            a12 <= a12 + {{(MW12 - XW - 2 * YW){1'b0}}, t_xy2};
-            a03 <= a03 + {{(MW03 - 3 * YW){1'b0}}, t_y3};
+            a11 <= a11 + {{(MW11 - XW - YW){1'b0}}, xy};
+            a21 <= a21 + {{(MW21 - 2 * XW - YW){1'b0}}, x2y};
+            a02 <= a02 + {{(MW02 - 2 * YW){1'b0}}, y2};
+            a12 <= a12 + {{(MW12 - XW - 2 * YW){1'b0}}, xy2};
+            a03 <= a03 + {{(MW03 - 3 * YW){1'b0}}, y3};
         end
     end
 

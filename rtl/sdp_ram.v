@@ -3,15 +3,20 @@
 // Simple dual-port RAM: one write port, one read port with two registers (address, then data), so read
 // data follows its address by two cycles. The data register is the block RAM's own output register:
 // an ECP5 DP16KD without it has ~5.8 ns clock-to-out, ~1 ns with it. Yosys does not infer that
-// register, so an ECP5 build (LIRS_ECP5) instantiates the DP16KD tiles (up to 16384 words); other
-// targets and simulation infer the RAM and keep the data register in fabric.
-// A read of a word while it is written has undefined data on the ECP5 tiles (the line table never
-// uses such a read: the post-frame stage reads the other bank). INIT is the initial content, word 0 in
-// the least significant bits (the post-frame engine's program and constants).
+// register, so an ECP5 build (LIRS_ECP5) instantiates the DP16KD tiles (up to 16384 words). Other
+// targets and simulation infer the RAM, with the address register in fabric and the data register as
+// the RAM's synchronous read (an iCE40 SB_RAM40_4K has no other): log2(DEPTH) flip-flops, not DW.
+// A word read as it is written is undefined on the tiles, and on inferred RAMs too (no_rw_check: Yosys
+// adds no bypass); simulation returns it inverted, so a design that used one fails its tests. INIT is
+// the initial content, word 0 in the least significant bits (the post-frame engine's program and
+// constants). SINGLE marks a RAM whose reads and writes never share a cycle (a line-table bank is
+// written while it streams and read while the post-frame stage holds it), with no initial content:
+// an iCE40 UP5K build (LIRS_SPRAM) maps it to SB_SPRAM256KA (16384 x 16 each).
 module sdp_ram #(
     parameter DEPTH = 1024,
     parameter DW    = 18,
-    parameter [DEPTH*DW-1:0] INIT = 0
+    parameter [DEPTH*DW-1:0] INIT = 0,
+    parameter SINGLE = 0   // no read is wanted in a cycle that writes: one address serves both
 ) (
     input  wire                     clk,
     input  wire                     we,
@@ -104,19 +109,44 @@ module sdp_ram #(
                 assign rdata[t*WM +: N] = q[18*t +: N];
             end
 `endif
+        end else if (SINGLE != 0) begin : sp
+            // one address for both ports: a write takes it, and q holds
+`ifdef LIRS_SPRAM
+            (* ram_style = "huge" *)
+`endif
+            reg [DW-1:0]            mem [0:DEPTH-1];
+            reg [$clog2(DEPTH)-1:0] ra;
+            reg [DW-1:0]            q;
+            wire [$clog2(DEPTH)-1:0] a = we ? waddr : ra;
+            always @(posedge clk) begin
+                ra <= raddr;
+                if (we) mem[a] <= wdata;
+                else    q <= mem[a];
+            end
+            assign rdata = q;
         end else begin : inf
-            reg [DW-1:0] mem [0:DEPTH-1];
-            reg [DW-1:0] q, q2;
+            (* no_rw_check *)
+            reg [DW-1:0]            mem [0:DEPTH-1];
+            reg [$clog2(DEPTH)-1:0] ra;
+            reg [DW-1:0]            q;
             integer k;
             initial
                 for (k = 0; k < DEPTH; k = k + 1)
                     mem[k] = INIT[k*DW +: DW];
+            wire clash;                      // the word is written as it is read (at the tiles' or here)
+`ifdef SYNTHESIS
+            assign clash = 1'b0;
+`else
+            reg  clash_tile;
+            always @(posedge clk) clash_tile <= we && waddr == raddr;
+            assign clash = clash_tile || (we && waddr == ra);
+`endif
             always @(posedge clk) begin
                 if (we) mem[waddr] <= wdata;
-                q  <= mem[raddr];
-                q2 <= q;
+                ra <= raddr;
+                q  <= mem[ra] ^ {DW{clash}};
             end
-            assign rdata = q2;
+            assign rdata = q;
         end
     endgenerate
 endmodule

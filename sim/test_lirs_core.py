@@ -182,6 +182,7 @@ class RecordPort:
 async def reset_while_a_record_leaves(dut):
     """A reset while a record leaves (the sink stopped after its first words), the next frame closed
     behind it and a third one streaming: none of the three gives a record or a word more (SPEC 3.1.1),
+    STATUS shows the post-frame stage busy during the reset and idle within 12 cycles of it (SPEC 6.1),
     FRAMES, DROPPED and STATUS read 0, and the next frames give the model's records from frame id 0."""
     rng = tb.make_rng(dut, "reset_while_a_record_leaves")
     p = core_params()
@@ -230,10 +231,12 @@ async def reset_while_a_record_leaves(dut):
     assert await read("STATUS") == 3, "a frame streams and the post-frame stage is busy"
 
     await tb.reset(dut, int(rng.integers(1, 4)))
+    assert dut.busy.value == 1, "STATUS bit 1 during the reset"
     model.reset()
     expected.clear()
     await tb.cycles(dut, 1)
     assert not dut.m_axis_rec_tvalid.value, "a record word after the reset"
+    await tb.wait_for(dut, lambda: dut.busy.value == 0, 11, "STATUS bit 1 within 12 cycles of the reset (SPEC 6.1)")
     assert [await read(r) for r in ("FRAMES", "DROPPED", "STATUS")] == [0, 0, 0], "FRAMES, DROPPED, STATUS"
     before = len(port.words)
     port.allow(None)

@@ -56,6 +56,7 @@ class Target:
     params: dict = field(default_factory=dict)
     extra: list = field(default_factory=list)      # sources beside rtl/*.v
     synth_opts: str = ""                           # extra synth_<family> options
+    defines: list = field(default_factory=list)    # Verilog macros beside LIRS_<FAMILY>
 
 
 TARGETS = {
@@ -64,7 +65,8 @@ TARGETS = {
     "ice40-hx8k": Target("ice40", ["--hx8k", "--package", "ct256"], "lirs_synth_top", 50, extra=[THIN_TOP]),
     # VGA-sized: 640x480, 1024 runs, at VGA's pixel clock
     "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 25, extra=[THIN_TOP],
-                         params=dict(MAX_W=640, MAX_H=480, MAX_RUNS=1024, N_LINES=2), synth_opts=" -dsp"),
+                         params=dict(MAX_W=640, MAX_H=480, MAX_RUNS=1024, N_LINES=2), synth_opts=" -dsp -spram",
+                         defines=["LIRS_SPRAM"]),
     # the two stages alone (ports out of context): their own paths, without the line-table read between them
     "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150),
     "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_frame", 150),
@@ -188,11 +190,12 @@ def run(cmd, log):
             raise LirsError(f"cannot run {cmd[0]}: {exc.strerror}") from None
 
 
-def yosys(family, top, sources, params, folder, opts="", tag=""):
+def yosys(family, top, sources, params, folder, opts="", tag="", defines=()):
     """Synthesise; returns (netlist path, `stat -json` of the result) or raises with Yosys' first error."""
     chparams = "".join(f"chparam -set {k} {v} {top}; " for k, v in params.items())
     netlist, stat, log = folder / f"netlist{tag}.json", folder / f"stat{tag}.json", folder / f"yosys{tag}.log"
-    script = (f"read_verilog -DLIRS_{family.upper()} {' '.join(CORE_INCLUDES)} {' '.join(sources)}; {chparams}"
+    macros = " ".join(f"-D{d}" for d in [f"LIRS_{family.upper()}", *defines])
+    script = (f"read_verilog {macros} {' '.join(CORE_INCLUDES)} {' '.join(sources)}; {chparams}"
               f"synth_{family} -top {top}{opts} -json {netlist}; tee -q -o {stat} stat -json")
     if run([tool("yosys"), "-q", "-l", str(log), "-p", script], log.with_suffix(".out")):
         text = (ROOT / log).read_text(errors="replace")
@@ -217,11 +220,12 @@ def synth_target(name, t, seeds, command, hierarchy=False):
                  status="error", error=None, fmax_mhz={}, seed=None, seeds=[], resources={},
                  nextpnr_cells={}, yosys_cells={}, critical_paths=[])
     try:
-        netlist, stat = yosys(t.family, t.top, CORE_SOURCES + t.extra, t.params, folder, t.synth_opts)
+        netlist, stat = yosys(t.family, t.top, CORE_SOURCES + t.extra, t.params, folder, t.synth_opts,
+                              defines=t.defines)
         entry["yosys_cells"] = yosys_cells(stat)
         if hierarchy:
             _, stat = yosys(t.family, t.top, CORE_SOURCES + t.extra, t.params, folder, t.synth_opts + " -noflatten",
-                            "-hier")
+                            "-hier", defines=t.defines)
             entry["hierarchy"] = module_cells(stat)
     except LirsError as exc:
         entry["error"] = str(exc)

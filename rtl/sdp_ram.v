@@ -110,7 +110,8 @@ module sdp_ram #(
             end
 `endif
         end else if (SINGLE != 0) begin : sp
-            // one address for both ports: a write takes it, and q holds
+            // one address for both ports: a write takes it, and q holds (simulation inverts it, so a
+            // design that used the read a write displaced fails its tests)
 `ifdef LIRS_SPRAM
             (* ram_style = "huge" *)
 `endif
@@ -121,7 +122,11 @@ module sdp_ram #(
             always @(posedge clk) begin
                 ra <= raddr;
                 if (we) mem[a] <= wdata;
-                else    q <= mem[a];
+`ifdef SYNTHESIS
+                if (!we) q <= mem[a];
+`else
+                q <= we ? ~q : mem[a];
+`endif
             end
             assign rdata = q;
         end else begin : inf

@@ -119,6 +119,30 @@ def test_ice40_log_that_does_not_fit():
     assert res["ffs"] == {"used": 2208 + 6850 + 2310, "available": 7680}
 
 
+def lc(lut_init, ff, carry, inputs):
+    return dict(type="ICESTORM_LC", parameters=dict(LUT_INIT=lut_init, DFF_ENABLE=str(ff), CARRY_ENABLE=str(carry)),
+                connections={pin: ([7] if i < inputs else []) for i, pin in enumerate(("I0", "I1", "I2", "I3"))})
+
+
+def test_packed_cells_by_instance_and_kind():
+    cells = {
+        "core.stream.u_moment_acc.snap_SB_DFFE_Q_15_DFFLC": lc(synth.PASS_LUT, 1, 0, 1),   # a copy
+        "core.stream.u_moment_acc.a00_SB_DFFESR_Q_DFFLC": lc("0110100110010110", 1, 1, 3),  # adder bit
+        "core.stream.u_moment_acc.$abc$12$auto$blifparse.cc:396$9_LC": lc("1000000000000000", 0, 0, 4),
+        "core.post.in_grp_SB_DFF_Q_DFFLC": lc("1110111011101110", 1, 0, 4),
+        "core.post.u_walk.c_SB_CARRY_CO_CARRY": lc("0000000000000000", 0, 1, 2),
+        "core.post.u_walk.x_SB_DFF_Q_DFFLC": lc(synth.PASS_LUT, 1, 0, 2),                   # logic: I0 and I1
+        "sin_SB_DFF_Q_DFFLC": lc(synth.PASS_LUT, 1, 0, 1),
+        "core.post.u_seq.u_rom.ram": dict(type="ICESTORM_RAM", parameters={}, connections={}),
+    }
+    got = synth.packed_cells({"modules": {"lirs_synth_top": {"cells": cells}}})
+    assert got == {"core.stream.u_moment_acc": dict(lut_ff=1, lut=1, ff=1, carry=0),
+                   "core.post.u_walk": dict(lut_ff=1, lut=0, ff=0, carry=1),
+                   "core.post": dict(lut_ff=1, lut=0, ff=0, carry=0),
+                   "(top)": dict(lut_ff=0, lut=0, ff=1, carry=0)}
+    assert list(got)[0] == "core.stream.u_moment_acc"            # largest first
+
+
 def test_register_names():
     assert synth.register_name("post.u_cordic.x_TRELLIS_FF_Q_12") == "post.u_cordic.x"
     assert synth.register_name("core.frames_SB_DFFESR_Q") == "core.frames"

@@ -19,7 +19,9 @@ targets). summary.json: {"tools": {tool: version}, "targets": {NAME: {
     "fmax_mhz" {clock: MHz, best seed}, "seed", "seeds" [{"seed", "fmax_mhz" {clock: MHz}}],
     "resources" {"luts", "ffs", "bram", "dsp": {"used", "available"}},
     "nextpnr_cells" {cell type: [used, available]}, "yosys_cells" {cell type: count},
-    "critical_paths" [{"clock", "delay_ns", "from", "to", "rtl" [file:line, ...]}]}}}
+    "critical_paths" [{"clock", "delay_ns", "from", "to", "rtl" [file:line, ...]}],
+    with --hierarchy also "hierarchy" (Yosys cells per module of a -noflatten netlist) and, for iCE40,
+    "packed_cells" {instance: {"lut_ff", "lut", "ff", "carry": logic cells}} (see packed_cells)}}}
 LUTs are nextpnr's logic cells (ECP5 TRELLIS_COMB: a LUT4 or half a CCU2C carry cell; iCE40 ICESTORM_LC),
 FFs its TRELLIS_FF (ECP5) or Yosys' SB_DFF* count (iCE40, whose logic cells hold a LUT and a FF each).
 """
@@ -160,6 +162,34 @@ def module_cells(stat):
     return dict(design=yosys_cells(stat), modules=own)
 
 
+PASS_LUT = "0000000000000010"                      # nextpnr's route-through LUT: O = I0
+
+
+def packed_cells(packed, depth=3):
+    """iCE40 logic cells of a packed netlist (nextpnr --pack-only --write) by instance (the first `depth`
+    levels of the cell's path) and kind: "lut_ff" a LUT and the flip-flop it feeds, "lut" a LUT alone,
+    "ff" a flip-flop behind a route-through LUT (its input comes from a register, a RAM or a LUT with
+    other loads, so it takes a cell of its own), "carry" a carry with no LUT."""
+    out = {}
+    for name, c in next(iter(packed["modules"].values()))["cells"].items():
+        if c["type"] != "ICESTORM_LC":
+            continue
+        p, conn = c["parameters"], c["connections"]
+        ff, carry = p["DFF_ENABLE"] == "1", p["CARRY_ENABLE"] == "1"
+        inputs = sum(1 for pin in ("I0", "I1", "I2", "I3") if conn.get(pin))
+        if ff and not carry and p["LUT_INIT"] == PASS_LUT and inputs == 1:
+            kind = "ff"
+        elif carry and int(p["LUT_INIT"], 2) == 0:
+            kind = "carry"
+        else:
+            kind = "lut_ff" if ff else "lut"
+        # the path is the name up to its last dot, before any Yosys-made part ($...: it may hold dots)
+        inst = ".".join(name.split("$", 1)[0].split(".")[:-1][:depth]) or "(top)"
+        row = out.setdefault(inst, dict(lut_ff=0, lut=0, ff=0, carry=0))
+        row[kind] += 1
+    return dict(sorted(out.items(), key=lambda kv: -sum(kv[1].values())))
+
+
 def resources(family, cells, ycells):
     out = {}
     for key, cell in RESOURCE_CELLS[family].items():
@@ -227,6 +257,11 @@ def synth_target(name, t, seeds, command, hierarchy=False):
             _, stat = yosys(t.family, t.top, CORE_SOURCES + t.extra, t.params, folder, t.synth_opts + " -noflatten",
                             "-hier", defines=t.defines)
             entry["hierarchy"] = module_cells(stat)
+            if t.family == "ice40":
+                packed = folder / "packed.json"
+                if not nextpnr(t.family, t.device, netlist, t.freq, 1, folder / "nextpnr-pack.log",
+                               ["--pcf-allow-unconstrained", "--pack-only", "--write", str(packed)])[0]:
+                    entry["packed_cells"] = packed_cells(json.loads((ROOT / packed).read_text()))
     except LirsError as exc:
         entry["error"] = str(exc)
         return entry
@@ -317,6 +352,13 @@ def markdown(summary):
         flat, kept = r["yosys_cells"], r["hierarchy"]["design"]
         cells = ", ".join(f"{t} {flat.get(t, 0)} / {kept.get(t, 0)}" for t in sorted(set(flat) | set(kept)))
         lines.append(f"- {name}: {cells}")
+    for name, r in summary["targets"].items():
+        if r.get("packed_cells"):
+            lines += ["", f"{name}, logic cells after packing (nextpnr --pack-only) by instance: a LUT with "
+                      "its flip-flop, a LUT alone, a flip-flop alone, a carry alone:", "",
+                      "| instance | LUT+FF | LUT | FF | carry | cells |", "|---|---:|---:|---:|---:|---:|"]
+            lines += [f"| {i} | {k['lut_ff']} | {k['lut']} | {k['ff']} | {k['carry']} | {sum(k.values())} |"
+                      for i, k in r["packed_cells"].items()]
     return "\n".join(lines) + "\n"
 
 

@@ -2,20 +2,18 @@
 `default_nettype none
 `include "lirs_layout.vh"
 // frame_ctrl (SPEC 3.1) with binarize (3.2) folded in as one comparator: AXI4-Stream video framing,
-// x/y counters, the stream faults and the register latch at SOF. An accepted beat is registered,
-// framed in the next cycle and becomes one registered event for moment_acc and line_table (two
-// cycles after the beat). Closed frames keep their stream-side descriptor fields (frame id, flags,
-// geometry, latched post-frame registers) in a slot per line-table bank.
+// x/y counters, the stream faults and the latch of the stream-side registers at SOF. An accepted beat
+// is registered, framed in the next cycle and becomes one registered event for moment_acc and
+// line_table (two cycles after the beat). Closed frames keep their descriptor fields (frame id,
+// flags, geometry) in a slot per line-table bank.
 //
 // Banks alternate from frame to frame (line_table's allocator), so a SOF that cuts the open line
 // always cuts a line of bank ~ev_bank.
 module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
-                  s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha,
-                  cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle,
+                  s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h,
                   next_bank, next_free, alloc, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol,
                   ev_cut, ev_cut_y, ev_close, desc_sel, desc_frame_id, desc_flags, desc_width, desc_height,
-                  desc_alpha, desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area,
-                  desc_ref_angle, in_frame, dropped);
+                  in_frame, dropped);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;  // unused here: lirs_widths.vh takes all three sizes
@@ -31,13 +29,6 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     input  wire [0:0]    cfg_ctrl;
     input  wire [7:0]    cfg_threshold;
     input  wire [15:0]   cfg_frame_h;
-    input  wire [23:0]   cfg_alpha;
-    input  wire [7:0]    cfg_iter_limit;
-    input  wire [16:0]   cfg_eq_thr;
-    input  wire [16:0]   cfg_cs_thr;
-    input  wire [16:0]   cfg_iso_thr;
-    input  wire [31:0]   cfg_min_area;
-    input  wire [23:0]   cfg_ref_angle;
     input  wire          next_bank;   // bank the next frame gets
     input  wire          next_free;   // ... and it is free
     output wire          alloc;       // a SOF beat is accepted: next_bank is taken
@@ -56,13 +47,6 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     output wire [15:0]   desc_flags;  // no_sof, bad_line, oversize, truncated
     output wire [15:0]   desc_width;
     output wire [15:0]   desc_height;
-    output wire [23:0]   desc_alpha;
-    output wire [7:0]    desc_iter_limit;
-    output wire [16:0]   desc_eq_thr;
-    output wire [16:0]   desc_cs_thr;
-    output wire [16:0]   desc_iso_thr;
-    output wire [31:0]   desc_min_area;
-    output wire [23:0]   desc_ref_angle;
     output wire          in_frame;
     output reg  [31:0]   dropped;
     localparam WC = $clog2(MAX_W + 1);           // x and y clamped at MAX_W, MAX_H
@@ -75,16 +59,9 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     reg [3:0]    s_flags  [0:1];     // {truncated, oversize, no_sof, bad_line}
     reg [WC-1:0] s_w      [0:1];
     reg [HC-1:0] s_h      [0:1];
-    reg [23:0]   s_alpha  [0:1];
-    reg [7:0]    s_iter   [0:1];
-    reg [16:0]   s_eq     [0:1];
-    reg [16:0]   s_cs     [0:1];
-    reg [16:0]   s_iso    [0:1];
-    reg [31:0]   s_area   [0:1];
-    reg [23:0]   s_ref    [0:1];
 
-    // Acceptance. Only a SOF beat can wait: for a free bank (SPEC 7). The registers are latched
-    // with the accepted beat; the post-frame ones go straight to the new frame's slot.
+    // Acceptance. Only a SOF beat can wait: for a free bank (SPEC 7). CTRL, THRESHOLD and FRAME_H are
+    // latched with the accepted beat (lirs_regs latches the post-frame registers).
     wire beat = s_axis_video_tvalid & s_axis_video_tready;
     assign s_axis_video_tready = ~rst & (~s_axis_video_tuser | next_free);
     assign alloc = beat & s_axis_video_tuser;
@@ -104,15 +81,6 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
         a_fh_one <= (cfg_frame_h == 16'd1);
         a_fh_two <= (cfg_frame_h == 16'd2);
         a_fh_m2  <= cfg_frame_h - 16'd2;
-        if (alloc) begin
-            s_alpha[next_bank] <= cfg_alpha;
-            s_iter[next_bank]  <= cfg_iter_limit;
-            s_eq[next_bank]    <= cfg_eq_thr;
-            s_cs[next_bank]    <= cfg_cs_thr;
-            s_iso[next_bank]   <= cfg_iso_thr;
-            s_area[next_bank]  <= cfg_min_area;
-            s_ref[next_bank]   <= cfg_ref_angle;
-        end
     end
 
     // Framing of the registered beat. Every decision is one comparison of registers: the counters
@@ -291,13 +259,6 @@ module frame_ctrl (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vid
     assign desc_frame_id   = s_id[desc_sel];
     assign desc_width      = {{(16 - WC){1'b0}}, s_w[desc_sel]};
     assign desc_height     = {{(16 - HC){1'b0}}, s_h[desc_sel]};
-    assign desc_alpha      = s_alpha[desc_sel];
-    assign desc_iter_limit = s_iter[desc_sel];
-    assign desc_eq_thr     = s_eq[desc_sel];
-    assign desc_cs_thr     = s_cs[desc_sel];
-    assign desc_iso_thr    = s_iso[desc_sel];
-    assign desc_min_area   = s_area[desc_sel];
-    assign desc_ref_angle  = s_ref[desc_sel];
     assign in_frame        = open;
 endmodule
 `default_nettype wire

@@ -7,12 +7,12 @@
 // two writes of a SOF beat that cuts the previous frame's open line and opens a one-pixel line.
 //
 // Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (three
-// cycles after the close event, when the last writes of moment_acc and of this table are done)
-// -> held by the post-frame stage (desc accepted) -> free (rd_release). Descriptors are issued in
-// frame order. The read port addresses the bank of the descriptor accepted most recently (also in
+// cycles after the close event, when the last writes of moment_acc and of this table are done, and
+// once lirs_regs has latched the bank's register page) -> held by the post-frame stage (desc
+// accepted) -> free (rd_release). Descriptors are issued in frame order. The read port addresses the bank of the descriptor accepted most recently (also in
 // the cycle of the accept); its data follows two cycles after the address (sdp_ram's data register).
 module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_cut, ev_cut_y, alloc,
-                  next_bank, next_free, ev_close, desc_valid, desc_ready, desc_bank, desc_n_runs,
+                  next_bank, next_free, ev_close, page_busy, desc_valid, desc_ready, desc_bank, desc_n_runs,
                   desc_full, rd_addr, rd_data, rd_release);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
@@ -34,6 +34,7 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     output reg                next_bank;
     output wire               next_free;
     input  wire [1:0]         ev_close;    // per bank: its frame closed with this event
+    input  wire [1:0]         page_busy;   // per bank: its registers are not yet latched (lirs_regs)
     output wire               desc_valid;
     input  wire               desc_ready;
     output reg                desc_bank;
@@ -77,7 +78,7 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     wire       free_same  = ~busy[next_bank] | released[next_bank];
     wire       free_other = ~busy[~next_bank] | released[~next_bank];
     assign next_free  = free_r;
-    assign desc_valid = ready[desc_bank];
+    assign desc_valid = ready[desc_bank] & ~page_busy[desc_bank];
     always @(posedge clk) begin
         if (rst) begin
             busy      <= 2'b00;

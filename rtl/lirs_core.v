@@ -41,12 +41,12 @@ module lirs_core #(
 `include "lirs_widths.vh"
 
     wire [0:0]  cfg_ctrl;
-    wire [7:0]  cfg_threshold, cfg_iter_limit;
-    wire [15:0] cfg_frame_h;
-    wire [23:0] cfg_alpha, cfg_ref_angle;
-    wire [16:0] cfg_eq_thr, cfg_cs_thr, cfg_iso_thr;
-    wire [31:0] cfg_min_area, dropped;
-    wire        in_frame, busy;
+    wire [7:0]  cfg_threshold;
+    wire [15:0] cfg_frame_h, page_data;
+    wire [31:0] dropped;
+    wire [4:0]  page_addr;
+    wire [1:0]  page_busy;
+    wire        in_frame, busy, sof, sof_bank, desc_bank;
     reg  [31:0] frames;
     reg         rec_end;
 
@@ -69,13 +69,12 @@ module lirs_core #(
         .s_axil_bready(s_axil_bready), .s_axil_araddr(s_axil_araddr), .s_axil_arvalid(s_axil_arvalid),
         .s_axil_arready(s_axil_arready), .s_axil_rdata(s_axil_rdata), .s_axil_rresp(s_axil_rresp),
         .s_axil_rvalid(s_axil_rvalid), .s_axil_rready(s_axil_rready),
-        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
-        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
-        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
-        .frames(frames), .dropped(dropped), .in_frame(in_frame), .busy(busy));
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h),
+        .sof(sof), .sof_bank(sof_bank), .page_busy(page_busy), .page_bank(desc_bank), .page_addr(page_addr),
+        .page_data(page_data), .frames(frames), .dropped(dropped), .in_frame(in_frame), .busy(busy));
 
     // frame descriptor and line-table read ports between the two stages
-    wire                      desc_valid, desc_ready, desc_bank, rd_release;
+    wire                      desc_valid, desc_ready, rd_release;
     wire [15:0]               desc_frame_id, desc_flags, desc_width, desc_height;
     wire [RW-1:0]             desc_n_runs;
     wire [XW+YW:0]            desc_m00;
@@ -90,10 +89,6 @@ module lirs_core #(
     wire [XW+4*YW:0]          desc_m03;
     wire [XW-1:0]             desc_xmin, desc_xmax;
     wire [YW-1:0]             desc_ymin, desc_ymax;
-    wire [23:0]               desc_alpha, desc_ref_angle;
-    wire [7:0]                desc_iter_limit;
-    wire [16:0]               desc_eq_thr, desc_cs_thr, desc_iso_thr;
-    wire [31:0]               desc_min_area;
     wire [RW-1:0]             rd_addr;
     wire [YW+2*XW-1:0]        rd_data;
 
@@ -102,19 +97,15 @@ module lirs_core #(
         .s_axis_video_tdata(s_axis_video_tdata), .s_axis_video_tvalid(s_axis_video_tvalid),
         .s_axis_video_tready(s_axis_video_tready), .s_axis_video_tuser(s_axis_video_tuser),
         .s_axis_video_tlast(s_axis_video_tlast),
-        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
-        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
-        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
-        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .sof(sof),
+        .sof_bank(sof_bank), .page_busy(page_busy), .desc_valid(desc_valid), .desc_ready(desc_ready),
+        .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
         .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
         .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
         .desc_m12(desc_m12), .desc_m03(desc_m03),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
-        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
-        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
-        .desc_ref_angle(desc_ref_angle),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
     // The post-frame stage's clock. The Verilator harness (lirs.engine_rtl) defines LIRS_SIM_IDLE_GATE so
@@ -143,14 +134,9 @@ module lirs_core #(
         .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
         .desc_m12(desc_m12), .desc_m03(desc_m03),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
-        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
-        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
-        .desc_ref_angle(desc_ref_angle),
-        .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
+        .cfg_addr(page_addr), .cfg_data(page_data), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
         .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));
 
-    // desc_bank selects the table bank inside lirs_stream; the top needs it only to keep it driven
-    wire unused = desc_bank;
 endmodule
 `default_nettype wire

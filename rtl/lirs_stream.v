@@ -5,13 +5,11 @@
 // Hands each closed frame to the post-frame stage as a descriptor (valid/ready, held stable while
 // not accepted) and serves the descriptor's bank of the line table on its read port.
 module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
-                   s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, cfg_alpha,
-                   cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area, cfg_ref_angle,
-                   desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags, desc_width, desc_height,
+                   s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, sof,
+                   sof_bank, page_busy, desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags,
+                   desc_width, desc_height,
                    desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30,
-                   desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, desc_alpha,
-                   desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area, desc_ref_angle,
-                   rd_addr, rd_data, rd_release, in_frame, dropped);
+                   desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, rd_addr, rd_data, rd_release, in_frame, dropped);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
@@ -27,13 +25,9 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     input  wire [0:0]         cfg_ctrl;
     input  wire [7:0]         cfg_threshold;
     input  wire [15:0]        cfg_frame_h;
-    input  wire [23:0]        cfg_alpha;
-    input  wire [7:0]         cfg_iter_limit;
-    input  wire [16:0]        cfg_eq_thr;
-    input  wire [16:0]        cfg_cs_thr;
-    input  wire [16:0]        cfg_iso_thr;
-    input  wire [31:0]        cfg_min_area;
-    input  wire [23:0]        cfg_ref_angle;
+    output wire               sof;         // a SOF beat is accepted (lirs_regs latches its page) ...
+    output wire               sof_bank;    // ... into this bank
+    input  wire [1:0]         page_busy;   // per bank: the page is not yet latched (holds the descriptor)
     output wire               desc_valid;
     input  wire               desc_ready;
     output wire               desc_bank;
@@ -56,13 +50,6 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     output wire [XW-1:0]      desc_xmax;
     output wire [YW-1:0]      desc_ymin;
     output wire [YW-1:0]      desc_ymax;
-    output wire [23:0]        desc_alpha;
-    output wire [7:0]         desc_iter_limit;
-    output wire [16:0]        desc_eq_thr;
-    output wire [16:0]        desc_cs_thr;
-    output wire [16:0]        desc_iso_thr;
-    output wire [31:0]        desc_min_area;
-    output wire [23:0]        desc_ref_angle;
     input  wire [RW-1:0]      rd_addr;
     output wire [YW+2*XW-1:0] rd_data;
     input  wire               rd_release;
@@ -85,17 +72,11 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
         .s_axis_video_tready(s_axis_video_tready), .s_axis_video_tuser(s_axis_video_tuser),
         .s_axis_video_tlast(s_axis_video_tlast),
         .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h),
-        .cfg_alpha(cfg_alpha), .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr),
-        .cfg_cs_thr(cfg_cs_thr), .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area),
-        .cfg_ref_angle(cfg_ref_angle),
         .next_bank(next_bank), .next_free(next_free), .alloc(alloc),
         .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
         .ev_y(ev_y), .ev_eol(ev_eol), .ev_cut(ev_cut), .ev_cut_y(ev_cut_y), .ev_close(ev_close),
         .desc_sel(desc_bank), .desc_frame_id(desc_frame_id), .desc_flags(fc_flags),
-        .desc_width(desc_width), .desc_height(desc_height), .desc_alpha(desc_alpha),
-        .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr), .desc_cs_thr(desc_cs_thr),
-        .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area), .desc_ref_angle(desc_ref_angle),
-        .in_frame(in_frame), .dropped(dropped)
+        .desc_width(desc_width), .desc_height(desc_height), .in_frame(in_frame), .dropped(dropped)
     );
 
     moment_acc #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_moment_acc (
@@ -113,11 +94,13 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
         .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
         .ev_y(ev_y), .ev_eol(ev_eol), .ev_cut(ev_cut), .ev_cut_y(ev_cut_y),
         .ev_close(ev_close), .alloc(alloc), .next_bank(next_bank), .next_free(next_free),
-        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .page_busy(page_busy), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
         .desc_n_runs(desc_n_runs), .desc_full(full),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release)
     );
 
+    assign sof        = alloc;
+    assign sof_bank   = next_bank;
     assign desc_flags = fc_flags | ({15'd0, full} << `LIRS_FLAG_TABLE_FULL);
 endmodule
 `default_nettype wire

@@ -19,6 +19,7 @@ from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
 
+STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs; lirs_regs pages the others
 POST_REGS = ("ALPHA", "ITER_LIMIT", "EQ_THR", "CS_THR", "ISO_THR", "MIN_AREA", "REF_ANGLE")
 REG_WIDTHS = {"CTRL": 1, "THRESHOLD": 8, "FRAME_H": 16, "ALPHA": 24, "ITER_LIMIT": 8, "EQ_THR": 17,
               "CS_THR": 17, "ISO_THR": 17, "MIN_AREA": 32, "REF_ANGLE": 24}
@@ -329,7 +330,8 @@ class Model:
 
 def drive_regs(dut, regs):
     for name, value in regs.items():
-        getattr(dut, "cfg_" + name.lower()).value = value
+        if name in STREAM_REGS:
+            getattr(dut, "cfg_" + name.lower()).value = value
 
 
 async def check_counters(dut, model):
@@ -394,6 +396,27 @@ class Video:
                 assert waited <= self.limit, f"a beat (SOF {u}) waited {self.limit} cycles for tready"
                 await RisingEdge(self.clk)
         self.tvalid.value = 0
+
+
+class PageSide:
+    """lirs_regs' side of lirs_stream: after each SOF its bank's register page is busy for 1 .. 16
+    cycles (a copy takes 15); no descriptor of a bank may be offered while its page is busy."""
+
+    def __init__(self, dut, rng):
+        self.dut, self.rng = dut, rng
+        dut.page_busy.value = 0
+
+    async def run(self):
+        dut, left = self.dut, [0, 0]
+        while True:
+            await RisingEdge(dut.clk)
+            busy = int(dut.page_busy.value)
+            assert not (int(dut.desc_valid.value) and busy >> int(dut.desc_bank.value) & 1), \
+                "a descriptor offered while its register page is busy"
+            left = [max(n - 1, 0) for n in left]
+            if int(dut.sof.value):
+                left[int(dut.sof_bank.value)] = int(self.rng.integers(1, 17))
+            dut.page_busy.value = (left[0] > 0) | (left[1] > 0) << 1
 
 
 class PostSide:

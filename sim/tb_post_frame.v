@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
+`include "lirs_layout.vh"
 // post_frame on a line table the test fills through a write port (the streaming stage's bank, without
-// the streaming stage); the descriptor and the record stream are post_frame's own ports.
+// the streaming stage); the descriptor and the record stream are post_frame's own ports, and the
+// registers latched at SOF (lirs_regs' page of the frame) come from desc_alpha .. desc_ref_angle: a
+// half of a register word two cycles after its address.
 module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, desc_frame_id, desc_flags,
                       desc_width, desc_height, desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11,
                       desc_m02, desc_m30, desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax,
@@ -38,6 +41,26 @@ module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, 
 
     wire [RW-1:0]      rd_addr;
     wire [YW+2*XW-1:0] rd_data;
+    wire [4:0]  cfg_addr;
+    reg  [4:0]  cfg_a;
+    reg  [31:0] cfg_word;
+    reg  [15:0] cfg_data;
+    always @* begin
+        case ({4'd0, cfg_a[4:1]})
+            `LIRS_REG_ALPHA >> 2:      cfg_word = {8'd0, desc_alpha};
+            `LIRS_REG_ITER_LIMIT >> 2: cfg_word = {24'd0, desc_iter_limit};
+            `LIRS_REG_EQ_THR >> 2:     cfg_word = {15'd0, desc_eq_thr};
+            `LIRS_REG_CS_THR >> 2:     cfg_word = {15'd0, desc_cs_thr};
+            `LIRS_REG_ISO_THR >> 2:    cfg_word = {15'd0, desc_iso_thr};
+            `LIRS_REG_MIN_AREA >> 2:   cfg_word = desc_min_area;
+            `LIRS_REG_REF_ANGLE >> 2:  cfg_word = {8'd0, desc_ref_angle};
+            default:                   cfg_word = 32'd0;
+        endcase
+    end
+    always @(posedge clk) begin
+        cfg_a    <= cfg_addr;
+        cfg_data <= cfg_a[0] ? cfg_word[31:16] : cfg_word[15:0];
+    end
     sdp_ram #(.DEPTH(1 << RW), .DW(YW + 2 * XW)) table_ram (
         .clk(clk), .we(we_run), .waddr(wa_run), .wdata(wd_run), .raddr(rd_addr), .rdata(rd_data));
 
@@ -47,9 +70,7 @@ module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, 
         .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20), .desc_m11(desc_m11),
         .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21), .desc_m12(desc_m12), .desc_m03(desc_m03),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
-        .desc_alpha(desc_alpha), .desc_iter_limit(desc_iter_limit), .desc_eq_thr(desc_eq_thr),
-        .desc_cs_thr(desc_cs_thr), .desc_iso_thr(desc_iso_thr), .desc_min_area(desc_min_area),
-        .desc_ref_angle(desc_ref_angle), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
+        .cfg_addr(cfg_addr), .cfg_data(cfg_data), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
         .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));
 endmodule

@@ -18,8 +18,7 @@ import stream_tb as tb
 from lirs.fixed.layout import FLAGS
 
 EVENTS = ("sof", "bank", "pix", "part", "x", "y", "eol", "cut", "cut_y", "close")
-SLOT = ("frame_id", "flags", "width", "height", "alpha", "iter_limit", "eq_thr", "cs_thr", "iso_thr",
-        "min_area", "ref_angle")
+SLOT = ("frame_id", "flags", "width", "height")
 STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated")
 
 

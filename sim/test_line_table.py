@@ -56,6 +56,7 @@ async def check_frames(dut, rng, frames, idle=0.0, ready=0.5, hold=8):
 
 async def start(dut):
     dut.alloc.value = 0
+    dut.page_busy.value = 0
     await tb.start_clock(dut)
 
 

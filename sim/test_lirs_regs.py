@@ -4,7 +4,9 @@
 cocotbext-axi's AxiLiteMaster drives the bus with random pauses on all five channels (so write address
 and data arrive apart, and responses are back-pressured). Expected values come from lirs.fixed.layout
 (offsets, reset values, widths) and lirs.fixed.stream.FrameCtrl.write (masking to the width); CONFIG
-from lirs.fixed.params.Params. Every response must be OKAY.
+from lirs.fixed.params.Params. Every response must be OKAY. The post-frame registers are checked in
+the page a SOF latches: against the writes taken at least two cycles before the SOF, the cycle in
+which a latch of the register flip-flops would have seen them.
 """
 
 import itertools
@@ -14,7 +16,7 @@ import random
 import cocotb
 import numpy as np
 import pytest
-from cocotb.triggers import with_timeout
+from cocotb.triggers import FallingEdge, RisingEdge, with_timeout
 from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 
 import simlib
@@ -24,6 +26,8 @@ from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
 
 RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
+STREAM_SIDE, PAGED = tb.STREAM_REGS, tb.POST_REGS
+PAGE_CYCLES = 2 * len(PAGED) + 8                     # a copy, its start and a write that goes first
 OFFSETS = {off: name for name, (off, _, _, _) in REGS.items()}
 UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
 PAUSE_PERIOD = 97                    # each channel's pause pattern repeats after this many cycles
@@ -48,6 +52,11 @@ class Bench:
         self.model = FrameCtrl(params())
         self.ro = {}
         self.drive_ro()
+        self.bank = 0
+        dut.sof.value = 0
+        dut.sof_bank.value = 0
+        dut.page_bank.value = 0
+        dut.page_addr.value = 0
 
     def drive_ro(self):
         """Random values on the read-only inputs."""
@@ -82,9 +91,36 @@ class Bench:
         for offset in sorted(OFFSETS) + UNMAPPED:
             got = await self.read(offset)
             assert got == self.expected(offset), f"{offset:#04x}: got {got:#x} want {self.expected(offset):#x}"
-        for name in RW:
+        for name in STREAM_SIDE:
             got = int(getattr(self.dut, "cfg_" + name.lower()).value)
             assert got == self.model.regs[name], f"cfg_{name.lower()}: got {got:#x}"
+        bank = await self.sof()
+        await self.check_page(bank, self.model.regs)
+
+    async def sof(self):
+        """A SOF into the next bank (banks alternate); returns the bank once its page is copied."""
+        bank, self.bank = self.bank, self.bank ^ 1
+        await RisingEdge(self.dut.clk)
+        self.dut.sof.value, self.dut.sof_bank.value = 1, bank
+        await RisingEdge(self.dut.clk)
+        self.dut.sof.value = 0
+        await FallingEdge(self.dut.clk)
+        assert (int(self.dut.page_busy.value) >> bank) & 1, "page_busy: not raised by the SOF"
+        await tb.wait_for(self.dut, lambda: not (int(self.dut.page_busy.value) >> bank) & 1, PAGE_CYCLES,
+                          "page copy")
+        return bank
+
+    async def check_page(self, bank, regs):
+        for name in PAGED:
+            word = 0
+            for half in (0, 1):
+                await RisingEdge(self.dut.clk)
+                self.dut.page_bank.value, self.dut.page_addr.value = bank, (REGS[name][0] >> 2) << 1 | half
+                await RisingEdge(self.dut.clk)
+                await RisingEdge(self.dut.clk)
+                await FallingEdge(self.dut.clk)
+                word |= int(self.dut.page_data.value) << (16 * half)
+            assert word == regs[name], f"page {bank} {name}: got {word:#x} want {regs[name]:#x}"
 
 
 async def start(dut, name):
@@ -156,11 +192,80 @@ async def reset_restores(dut):
     await bench.check_all()
 
 
+@cocotb.test()
+async def pages_latch_at_sof(dut):
+    """SOFs at random cycles, some back to back, many just after a write is taken, while writes and
+    reads go on: each page holds the writes taken two cycles or more before its SOF (in the order
+    taken), and every request is answered."""
+    bench, rng = await start(dut, "pages_latch_at_sof")
+    taken, sofs, clock, stop = [], [], [0], []
+
+    async def monitor():                             # handshakes, sampled mid-cycle
+        while True:
+            await FallingEdge(dut.clk)
+            clock[0] += 1
+            if int(dut.s_axil_awvalid.value) and int(dut.s_axil_awready.value):
+                strb = int(dut.s_axil_wstrb.value)
+                taken.append((clock[0], int(dut.s_axil_awaddr.value), int(dut.s_axil_wdata.value), strb))
+            if int(dut.sof.value):
+                sofs.append((clock[0], int(dut.sof_bank.value)))
+
+    def expected(cycle):
+        regs = dict(FrameCtrl(params()).regs)
+        for c, addr, data, strb in taken:
+            name = OFFSETS.get(addr & ~3)
+            if c <= cycle - 2 and name in RW:
+                old = regs[name].to_bytes(4, "little")
+                new = data.to_bytes(4, "little")
+                merged = bytes(new[i] if strb >> i & 1 else old[i] for i in range(4))
+                regs[name] = int.from_bytes(merged, "little") & ((1 << REGS[name][3]) - 1)
+        return regs
+
+    async def writer():
+        while not stop:
+            name = str(rng.choice(PAGED + STREAM_SIDE))
+            lane = int(rng.integers(4))
+            data = rng.integers(0, 256, int(rng.integers(1, 5 - lane)), dtype=np.uint8).tobytes()
+            await bench.write(REGS[name][0] + lane, data)
+            if rng.random() < 0.3:
+                await bench.read(REGS[name][0])
+
+    mon = cocotb.start_soon(monitor())
+    wr = cocotb.start_soon(writer())
+    for _ in range(40 * tb.scale()):
+        if rng.random() < 0.7:                       # the SOF 1 .. 3 cycles after a write is taken
+            n = len(taken)
+            for _ in range(AXIL_CYCLES):
+                await FallingEdge(dut.clk)
+                if len(taken) > n:
+                    break
+            await tb.cycles(dut, int(rng.integers(0, 3)))
+        if rng.random() < 0.3:                       # two SOFs in consecutive cycles
+            await RisingEdge(dut.clk)
+            dut.sof.value, dut.sof_bank.value = 1, bench.bank
+            await RisingEdge(dut.clk)
+            dut.sof_bank.value = bench.bank ^ 1
+            await RisingEdge(dut.clk)
+            dut.sof.value = 0
+            await FallingEdge(dut.clk)
+            await tb.wait_for(dut, lambda: int(dut.page_busy.value) == 0, 2 * PAGE_CYCLES, "page copies")
+            pair = sofs[-2:]
+        else:
+            await bench.sof()
+            pair = sofs[-1:]
+        for cycle, bank in pair:
+            await bench.check_page(bank, expected(cycle))
+        await tb.cycles(dut, int(rng.integers(0, 20)))
+    mon.cancel()
+    stop.append(True)
+    await wr                                          # its last request is answered too
+
+
 PARAMS = [(2048, 2048, 4096, 2), (16, 4096, 65535, 8), (100, 37, 2, 1)]
 
 
 @pytest.mark.parametrize("max_w,max_h,max_runs,n_lines", PARAMS)
 def test_lirs_regs(max_w, max_h, max_runs, n_lines):
-    simlib.run("lirs_regs", ["lirs_regs.v"],
+    simlib.run("lirs_regs", ["lirs_regs.v", "sdp_ram.v"],
                {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines},
                test_module="test_lirs_regs")

@@ -20,8 +20,7 @@ from lirs.fixed.layout import FLAGS
 
 FIELDS = ("frame_id", "flags", "width", "height", "n_runs",
           "m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
-          "xmin", "xmax", "ymin", "ymax",
-          "alpha", "iter_limit", "eq_thr", "cs_thr", "iso_thr", "min_area", "ref_angle")
+          "xmin", "xmax", "ymin", "ymax")
 STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "table_full")
 
 
@@ -48,8 +47,9 @@ async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 2
     return model, video
 
 
-async def start(dut):
+async def start(dut, rng):
     dut.s_axis_video_tvalid.value = 0
+    cocotb.start_soon(tb.PageSide(dut, rng).run())
     await tb.start_clock(dut)
 
 
@@ -66,7 +66,7 @@ def can_overflow(p):
 @cocotb.test()
 async def random_streams(dut):
     rng = tb.make_rng(dut, "random_streams")
-    await start(dut)
+    await start(dut, rng)
     await run_scenario(dut, rng, tb.fault_plan(rng, 60 * tb.scale(), [f for f in tb.FAULTS if f != "runs"]))
 
 
@@ -75,7 +75,7 @@ async def every_fault(dut):
     """Each fault several times (table overflow once); every stream flag must come up."""
     rng = tb.make_rng(dut, "every_fault")
     p = tb.params()
-    await start(dut)
+    await start(dut, rng)
     plan = [f for f in tb.FAULTS if f != "runs"] * 3 * tb.scale() + [None] * 10
     plan += ["runs"] * can_overflow(p)
     rng.shuffle(plan)
@@ -88,7 +88,7 @@ async def every_fault(dut):
 async def back_to_back_tiny(dut):
     """1x1, 1xN and Nx1 frames without idle cycles, descriptors taken at once."""
     rng = tb.make_rng(dut, "back_to_back_tiny")
-    await start(dut)
+    await start(dut, rng)
     await run_scenario(dut, rng, [None] * 150 * tb.scale(), idle=0.0, ready=1.0, hold=0, small=(3, 3))
 
 
@@ -96,7 +96,7 @@ async def back_to_back_tiny(dut):
 async def descriptor_backpressure(dut):
     """desc_ready rarely high: SOF beats wait for a bank; nothing is lost or repeated."""
     rng = tb.make_rng(dut, "descriptor_backpressure")
-    await start(dut)
+    await start(dut, rng)
     _, video = await run_scenario(dut, rng, [None] * 30 * tb.scale(), idle=0.0, ready=0.05, hold=30,
                                   small=(4, 4))
     assert video.sof_stalls > 0
@@ -106,7 +106,7 @@ async def descriptor_backpressure(dut):
 async def reset_mid_frame(dut):
     """A reset in a frame: no record for it, no_sof on the next frame, which is measured normally."""
     rng = tb.make_rng(dut, "reset_mid_frame")
-    await start(dut)
+    await start(dut, rng)
     model, _ = await run_scenario(dut, rng, [None, None, "reset", None, "reset", None, None])
     assert any(w["flags"] >> FLAGS["no_sof"] & 1 for w in model.frames)
 
@@ -116,7 +116,7 @@ async def frames_at_the_limits(dut):
     """The widest and the tallest frames the parameters allow (stream_tb.edge_segments)."""
     rng = tb.make_rng(dut, "frames_at_the_limits")
     p = tb.params()
-    await start(dut)
+    await start(dut, rng)
     model, _ = await run_scenario(dut, rng, [None] * 4, segs=tb.edge_segments(rng, p))
     tb.check_edge_frames(model.frames, p)
 
@@ -129,7 +129,7 @@ async def line_count_saturates(dut):
     (bad_line) and a cut last line, then a small frame."""
     rng = tb.make_rng(dut, "line_count_saturates")
     p = tb.params()
-    await start(dut)
+    await start(dut, rng)
     model = tb.Model(p)
     regs = tb.random_regs(rng, 0)
     regs["THRESHOLD"] = max(1, regs["THRESHOLD"])            # at 0 every pixel is part

@@ -29,13 +29,6 @@ module f_lirs_stream #(
     input wire [0:0]                    cfg_ctrl,
     input wire [7:0]                    cfg_threshold,
     input wire [15:0]                   cfg_frame_h,
-    input wire [23:0]                   cfg_alpha,
-    input wire [7:0]                    cfg_iter_limit,
-    input wire [16:0]                   cfg_eq_thr,
-    input wire [16:0]                   cfg_cs_thr,
-    input wire [16:0]                   cfg_iso_thr,
-    input wire [31:0]                   cfg_min_area,
-    input wire [23:0]                   cfg_ref_angle,
     input wire                          desc_ready,
     input wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
     input wire                          rd_release
@@ -46,7 +39,6 @@ module f_lirs_stream #(
     localparam DW = 16 * 4 + RW + (XW + YW + 1) + (2 * XW + YW + 1) + (XW + 2 * YW + 1) + (3 * XW + YW + 1)
                     + (2 * XW + 2 * YW + 1) + (XW + 3 * YW + 1) + (4 * XW + YW + 1) + (3 * XW + 2 * YW + 1)
                     + (2 * XW + 3 * YW + 1) + (XW + 4 * YW + 1) + 2 * XW + 2 * YW + 1;
-    localparam CW = 24 + 8 + 3 * 17 + 32 + 24;          // latched post-frame registers
 
     wire                 tready, desc_valid, desc_bank, in_frame;
     wire [15:0]          desc_frame_id, desc_flags, desc_width, desc_height;
@@ -63,27 +55,22 @@ module f_lirs_stream #(
     wire [XW+4*YW:0]     m03;
     wire [XW-1:0]        xmin, xmax;
     wire [YW-1:0]        ymin, ymax;
-    wire [23:0]          d_alpha, d_ref;
-    wire [7:0]           d_iter;
-    wire [16:0]          d_eq, d_cs, d_iso;
-    wire [31:0]          d_area, dropped;
+    wire [31:0]          dropped;
+    wire                 sof_o, sof_bank;
+    reg  [1:0]           f_pbusy;            // lirs_regs' page copy, one cycle here
     wire [YW+2*XW-1:0]   rd_data;
 
     lirs_stream #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) dut (
         .clk(clk), .rst(rst),
         .s_axis_video_tdata(tdata), .s_axis_video_tvalid(tvalid), .s_axis_video_tready(tready),
         .s_axis_video_tuser(tuser), .s_axis_video_tlast(tlast),
-        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .cfg_alpha(cfg_alpha),
-        .cfg_iter_limit(cfg_iter_limit), .cfg_eq_thr(cfg_eq_thr), .cfg_cs_thr(cfg_cs_thr),
-        .cfg_iso_thr(cfg_iso_thr), .cfg_min_area(cfg_min_area), .cfg_ref_angle(cfg_ref_angle),
-        .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
+        .cfg_ctrl(cfg_ctrl), .cfg_threshold(cfg_threshold), .cfg_frame_h(cfg_frame_h), .sof(sof_o),
+        .sof_bank(sof_bank), .page_busy(f_pbusy), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
         .desc_m00(m00), .desc_m10(m10), .desc_m01(m01), .desc_m20(m20), .desc_m11(m11), .desc_m02(m02),
         .desc_m30(m30), .desc_m21(m21), .desc_m12(m12), .desc_m03(m03),
         .desc_xmin(xmin), .desc_xmax(xmax), .desc_ymin(ymin), .desc_ymax(ymax),
-        .desc_alpha(d_alpha), .desc_iter_limit(d_iter), .desc_eq_thr(d_eq), .desc_cs_thr(d_cs),
-        .desc_iso_thr(d_iso), .desc_min_area(d_area), .desc_ref_angle(d_ref),
         .rd_addr(rd_addr), .rd_data(rd_data),
         .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
@@ -93,9 +80,6 @@ module f_lirs_stream #(
 `else
                           {(DW - 65 - RW){1'b0}}};
 `endif
-    wire [CW-1:0] d_cfg = {d_alpha, d_iter, d_eq, d_cs, d_iso, d_area, d_ref};
-    wire [CW-1:0] cfg   = {cfg_alpha, cfg_iter_limit, cfg_eq_thr, cfg_cs_thr, cfg_iso_thr, cfg_min_area,
-                           cfg_ref_angle};
 
     reg f_past = 1'b0;
     always @(posedge clk) f_past <= 1'b1;
@@ -148,11 +132,10 @@ module f_lirs_stream #(
     end
     wire f_in = f_b && (f_bsof || in_frame);   // a pixel of frame f_sof - 1
 
-    // per bank (frame parity): beats and part beats of its frame, registers latched at its SOF
+    // per bank (frame parity): beats and part beats of its frame
     reg [31:0]   f_drop;
     reg [9:0]    f_cnt  [0:1];
     reg [9:0]    f_part [0:1];
-    reg [CW-1:0] f_cfg  [0:1];
     wire         f_cur = f_sof[0] ^ 1'b1;
     always @(posedge clk) begin
         if (rst) f_drop <= 32'd0;
@@ -161,7 +144,7 @@ module f_lirs_stream #(
             f_cnt[f_cur]  <= (f_bsof ? 10'd0 : f_cnt[f_cur]) + 10'd1;
             f_part[f_cur] <= (f_bsof ? 10'd0 : f_part[f_cur]) + {9'd0, f_bpart};
         end
-        if (sof) f_cfg[f_sof[0]] <= cfg;
+        f_pbusy <= rst ? 2'b00 : {sof_o & sof_bank, sof_o & ~sof_bank};
     end
 
     // cycles since the last beat taken, saturating
@@ -179,12 +162,13 @@ module f_lirs_stream #(
             // tready: low only for a SOF beat while both banks are taken
             assert(f_banks <= 16'd2);
             assert(tready == (!tuser || f_banks != 16'd2));
+            assert(sof_o == sof && (!sof || sof_bank == f_sof[0]));
             // descriptor k is frame k; never one without a started frame
             assert(f_pending <= 16'd2);
             if (desc_valid) begin
                 assert(f_pending != 16'd0);
                 assert(desc_frame_id == f_desc);
-                assert(d_cfg == f_cfg[f_desc[0]]);
+                assert(!f_pbusy[desc_bank]);              // its register page is latched
                 if ((desc_flags & GEOM) == 16'd0) begin
                     assert(desc_width <= MAX_W && desc_height <= MAX_H);
                     assert(f_area == f_cnt[f_desc[0]]);
@@ -199,7 +183,7 @@ module f_lirs_stream #(
         end
     end
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready))
-        assert(desc_valid && $stable(desc) && $stable(d_cfg));
+        assert(desc_valid && $stable(desc));
 
     // reachability: each stream fault in a descriptor, a stalled SOF, back-to-back 1x1 frames,
     // a descriptor after a reset in the middle of a frame

@@ -40,9 +40,8 @@ module f_post_frame #(
         .desc_m00({NW{1'b0}}), .desc_m10({MW10{1'b0}}), .desc_m01({MW01{1'b0}}), .desc_m20({MW20{1'b0}}),
         .desc_m11({MW11{1'b0}}), .desc_m02({MW02{1'b0}}), .desc_m30({MW30{1'b0}}), .desc_m21({MW21{1'b0}}),
         .desc_m12({MW12{1'b0}}), .desc_m03({MW03{1'b0}}), .desc_xmin({XW{1'b0}}), .desc_xmax({XW{1'b0}}),
-        .desc_ymin({YW{1'b0}}), .desc_ymax({YW{1'b0}}), .desc_alpha(24'd0), .desc_iter_limit(8'd0),
-        .desc_eq_thr(17'd0), .desc_cs_thr(17'd0), .desc_iso_thr(17'd0), .desc_min_area(32'd0),
-        .desc_ref_angle(24'd0), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
+        .desc_ymin({YW{1'b0}}), .desc_ymax({YW{1'b0}}), .cfg_addr(), .cfg_data(16'd0),
+        .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(tdata), .m_axis_rec_tvalid(tvalid), .m_axis_rec_tready(tready),
         .m_axis_rec_tlast(tlast), .busy(busy));
 

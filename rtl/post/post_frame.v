@@ -16,8 +16,7 @@
 // than their limbs read as zero-extended.
 module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, desc_width, desc_height,
                    desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21,
-                   desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, desc_alpha, desc_iter_limit,
-                   desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area, desc_ref_angle, rd_addr, rd_data,
+                   desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, cfg_addr, cfg_data, rd_addr, rd_data,
                    rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
@@ -50,13 +49,8 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     input  wire [XW-1:0]     desc_xmax;
     input  wire [YW-1:0]     desc_ymin;
     input  wire [YW-1:0]     desc_ymax;
-    input  wire [23:0]       desc_alpha;
-    input  wire [7:0]        desc_iter_limit;
-    input  wire [16:0]       desc_eq_thr;
-    input  wire [16:0]       desc_cs_thr;
-    input  wire [16:0]       desc_iso_thr;
-    input  wire [31:0]       desc_min_area;
-    input  wire [23:0]       desc_ref_angle;
+    output reg  [4:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
+    input  wire [15:0]       cfg_data;         // ... two cycles after the address
     output wire [RW-1:0]     rd_addr;
     input  wire [YW+2*XW-1:0] rd_data;
     output reg               rd_release;
@@ -86,7 +80,33 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
 
     // ---------------------------------------------------------------- input ports (three cycles)
     // the descriptor's limbs, as the stream holds them from take_frame to free_descriptor (the program
-    // reads no port after free_descriptor; lirs.program.machine checks it); zero limbs cost nothing
+    // reads no port after free_descriptor; lirs.program.machine checks it); zero limbs cost nothing.
+    // The registers latched at the frame's SOF come from its page: a limb of a register is a half of
+    // its word.
+    localparam [7:0] W_ALPHA = `LIRS_REG_ALPHA >> 2, W_ITER = `LIRS_REG_ITER_LIMIT >> 2, W_EQ = `LIRS_REG_EQ_THR >> 2,
+                     W_CS = `LIRS_REG_CS_THR >> 2, W_ISO = `LIRS_REG_ISO_THR >> 2, W_AREA = `LIRS_REG_MIN_AREA >> 2,
+                     W_REF = `LIRS_REG_REF_ANGLE >> 2;    // word addresses
+    reg          cfg_hit;
+    always @* begin
+        cfg_hit  = 1'b1;
+        cfg_addr = 5'd0;
+        case (in_addr[5:0])
+            PIN_DESC_ALPHA:          cfg_addr = {W_ALPHA[3:0], 1'b0};
+            PIN_DESC_ALPHA + 1:      cfg_addr = {W_ALPHA[3:0], 1'b1};
+            PIN_DESC_ITER_LIMIT:     cfg_addr = {W_ITER[3:0], 1'b0};
+            PIN_DESC_EQ_THR:         cfg_addr = {W_EQ[3:0], 1'b0};
+            PIN_DESC_EQ_THR + 1:     cfg_addr = {W_EQ[3:0], 1'b1};
+            PIN_DESC_CS_THR:         cfg_addr = {W_CS[3:0], 1'b0};
+            PIN_DESC_CS_THR + 1:     cfg_addr = {W_CS[3:0], 1'b1};
+            PIN_DESC_ISO_THR:        cfg_addr = {W_ISO[3:0], 1'b0};
+            PIN_DESC_ISO_THR + 1:    cfg_addr = {W_ISO[3:0], 1'b1};
+            PIN_DESC_MIN_AREA:       cfg_addr = {W_AREA[3:0], 1'b0};
+            PIN_DESC_MIN_AREA + 1:   cfg_addr = {W_AREA[3:0], 1'b1};
+            PIN_DESC_REF_ANGLE:      cfg_addr = {W_REF[3:0], 1'b0};
+            PIN_DESC_REF_ANGLE + 1:  cfg_addr = {W_REF[3:0], 1'b1};
+            default:                 cfg_hit  = 1'b0;
+        endcase
+    end
     reg  [16*64-1:0] dflat;
     always @* begin
         dflat = {16 * 64{1'b0}};
@@ -100,13 +120,6 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         dflat[16*PIN_DESC_YMIN +: YW]      = desc_ymin;
         dflat[16*PIN_DESC_YMAX +: YW]      = desc_ymax;
         dflat[16*PIN_DESC_N_LINES +: 4]    = LINES;
-        dflat[16*PIN_DESC_ALPHA +: 24]     = desc_alpha;
-        dflat[16*PIN_DESC_ITER_LIMIT +: 8] = desc_iter_limit;
-        dflat[16*PIN_DESC_EQ_THR +: 17]    = desc_eq_thr;
-        dflat[16*PIN_DESC_CS_THR +: 17]    = desc_cs_thr;
-        dflat[16*PIN_DESC_ISO_THR +: 17]   = desc_iso_thr;
-        dflat[16*PIN_DESC_MIN_AREA +: 32]  = desc_min_area;
-        dflat[16*PIN_DESC_REF_ANGLE +: 24] = desc_ref_angle;
         dflat[16*PIN_DESC_M00 +: NW]       = desc_m00;
         dflat[16*PIN_DESC_M10 +: MW10]     = desc_m10;
         dflat[16*PIN_DESC_M01 +: MW01]     = desc_m01;
@@ -123,6 +136,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     reg  [63:0]  in_sel;
     reg  [127:0] in_grp, in_grp_n;
     reg  [15:0]  in_or;
+    reg  [1:0]   cfg_on;                                // cfg_hit beside the page's two cycles
     integer      l, g, k;                               // one loop variable per always block
     always @* begin
         in_grp_n = 128'd0;
@@ -132,10 +146,12 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     always @* begin
         in_or = 16'd0;
         for (g = 0; g < 8; g = g + 1) in_or = in_or | in_grp[16*g +: 16];
+        if (cfg_on[1]) in_or = in_or | cfg_data;
     end
     always @(posedge clk) begin
         for (k = 0; k < 64; k = k + 1) in_sel[k] <= (in_addr[5:0] == k[5:0]);
         in_grp  <= in_grp_n;
+        cfg_on  <= {cfg_on[0], cfg_hit};
         in_data <= in_or;
     end
 

@@ -19,7 +19,7 @@
 module post_seq #(
     parameter PROG_DEPTH = 512,
     parameter REGS_DEPTH = 1024,
-    parameter PW         = 49,                         // instruction word (isa.WORD_W)
+    parameter PW         = 47,                         // instruction word (isa.WORD_W)
     parameter [PROG_DEPTH*PW-1:0] PROG = 0,            // the program, word 0 first
     parameter [REGS_DEPTH*16-1:0] REGS = 0             // the register file's initial image (constants)
 ) (
@@ -293,7 +293,7 @@ module post_seq #(
                     f_d    <= rom_q[13:4];
                     f_a    <= rom_q[23:14];
                     f_an   <= rom_q[23:14] + {7'd0, rom_q[39:37]};
-                    f_xa   <= rom_q[46];
+                    f_xa   <= rom_q[45];
                     f_b    <= rom_q[33:24];
                     n1     <= (rom_q[3:0] == O_BR) ? {1'b0, rom_q[36:34]} : {1'b0, rom_q[36:34]} + 4'd1;
                     na1    <= {1'b0, rom_q[39:37]} + 4'd1;
@@ -303,7 +303,7 @@ module post_seq #(
                     nb1    <= {1'b0, rom_q[42:40]} + 4'd1;
                     f_sa   <= rom_q[43];
                     f_sb   <= rom_q[44];
-                    f_rs   <= rom_q[48];
+                    f_rs   <= rom_q[46];
                     c_sub   <= (rom_q[3:0] == O_SUB) || (rom_q[3:0] == O_CMP);
                     c_mul   <= (rom_q[3:0] == O_MUL);
                     c_shift <= (rom_q[3:0] == O_SHIFT);
@@ -426,6 +426,6 @@ module post_seq #(
             endcase
         end
     end
-    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], rom_q[45], rom_q[47], f_a[9:3]};
+    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], f_a[9:3]};
 endmodule
 `default_nettype wire

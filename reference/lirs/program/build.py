@@ -12,7 +12,7 @@ POST = REPO / "rtl" / "post"
 LISTING = POST / "post_frame.lst"
 HEADER = "Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit."
 PROG_DEPTH = 512                 # program ROM words
-REGS_DEPTH = 1024                # register-file limbs
+REGS_BLOCK = 256                 # the register file comes in block RAMs of 256 x 16 (iCE40)
 
 
 def step_bound(n_lines):
@@ -38,17 +38,18 @@ def hex_vector(words, width):
 
 def prog_vh(prog):
     """The program and the constants, as post_seq's parameters."""
-    if len(prog.words) > PROG_DEPTH or len(prog.regs_init) > REGS_DEPTH:
+    depth = -(-len(prog.regs_init) // REGS_BLOCK) * REGS_BLOCK
+    if len(prog.words) > PROG_DEPTH or depth > 1 << isa.ADDR_W:
         raise SystemExit(f"program of {len(prog.words)} words and {len(prog.regs_init)} limbs does not fit "
-                         f"{PROG_DEPTH} and {REGS_DEPTH}")
+                         f"{PROG_DEPTH} and {1 << isa.ADDR_W}")
     words = prog.words + [0] * (PROG_DEPTH - len(prog.words))
-    regs = prog.regs_init + [0] * (REGS_DEPTH - len(prog.regs_init))
+    regs = prog.regs_init + [0] * (depth - len(prog.regs_init))
     return "\n".join([
         "// SPDX-License-Identifier: Apache-2.0",
         f"// {HEADER}",
         f"// {len(prog.words)} instructions of {isa.WORD_W} bits, {len(prog.regs_init)} register-file limbs.",
         f"localparam POST_PROG_DEPTH = {PROG_DEPTH};",
-        f"localparam POST_REGS_DEPTH = {REGS_DEPTH};",
+        f"localparam POST_REGS_DEPTH = {depth};",
         f"localparam POST_PW = {isa.WORD_W};",
         f"localparam [POST_PROG_DEPTH*POST_PW-1:0] POST_PROG = {hex_vector(words, isa.WORD_W)};",
         f"localparam [POST_REGS_DEPTH*16-1:0] POST_REGS = {hex_vector(regs, 16)};",

@@ -166,6 +166,7 @@ class Compiler:
         self.code.append(("label", label))
 
     def emit(self, op, node=None, **kw):
+        """Append an instruction; only its A operand can be indexed (a table lookup)."""
         note = ""
         if node is not None and hasattr(node, "lineno"):
             note = f"{self.routine.name if self.routine else ''}:{node.lineno}"
@@ -361,18 +362,20 @@ class Compiler:
 
     def shift_by(self, dest, a, k, node):
         self.emit("SHIFT", node, d=dest.addr, n=dest.limbs, a=a.addr, na=a.limbs, sa=int(a.ty.signed), xa=a.x,
-                  b=k.addr, nb=k.limbs, sb=int(k.ty.signed), xb=k.x, rs=1)
+                  b=k.addr, nb=k.limbs, sb=int(k.ty.signed), rs=1)
 
     @staticmethod
     def aliases(dest, src):
         return src.x == 0 and dest.addr < src.addr + src.limbs and src.addr < dest.addr + dest.limbs
 
     def alu(self, op, dest, a, b, node):
+        if b.x or dest.x:
+            self.error(node, "only the first operand of an operation can be a table entry")
         n = dest.limbs
         if op == "MUL":
             n = min(n, a.limbs + b.limbs)
         self.emit(op, node, d=dest.addr, n=n, a=a.addr, na=a.limbs, sa=int(a.ty.signed), xa=a.x,
-                  b=b.addr, nb=b.limbs, sb=int(b.ty.signed), xb=b.x, xd=dest.x)
+                  b=b.addr, nb=b.limbs, sb=int(b.ty.signed))
         if op == "MUL" and n < dest.limbs:      # the product's upper limbs: its sign (or 0)
             ext = Loc(dest.addr, self.type_of_mul(a, b), n)
             self.alu("ADD", dest, ext, self.const(0), node)
@@ -430,7 +433,7 @@ class Compiler:
         diff = Ty(a.ty.lo - b.ty.hi, a.ty.hi - b.ty.lo)
         n = -(-(diff.bits + (not diff.signed)) // isa.LIMB)      # the flags read the difference as signed
         self.emit("CMP", node, n=n, a=a.addr, na=a.limbs, sa=int(a.ty.signed), xa=a.x,
-                  b=b.addr, nb=b.limbs, sb=int(b.ty.signed), xb=b.x)
+                  b=b.addr, nb=b.limbs, sb=int(b.ty.signed))
         self.emit("BR", node, d=target, n=isa.COND[cond])
 
     def cond(self, node, target, when):

@@ -56,14 +56,14 @@ EVENT = {name: i for i, name in enumerate(EVENTS)}
 
 # instruction word: (field, bits) from the least significant bit up
 FIELDS = (("op", 4), ("d", ADDR_W), ("a", ADDR_W), ("b", ADDR_W), ("n", 3), ("na", 3), ("nb", 3),
-          ("sa", 1), ("sb", 1), ("xd", 1), ("xa", 1), ("xb", 1), ("rs", 1))
+          ("sa", 1), ("sb", 1), ("xa", 1), ("rs", 1))
 WORD_W = sum(w for _, w in FIELDS)
 
 
 @dataclass(frozen=True)
 class Instr:
     """One instruction. n, na, nb are limb counts 1..MAX_LIMBS; for SHIFT without rs, b is the signed
-    shift; for BR, n is the condition; xd, xa, xb mark indexed operands; rs: SHIFT by B."""
+    shift; for BR, n is the condition; xa marks an indexed A (the only operand that can be); rs: SHIFT by B."""
     op: str
     d: int = 0
     a: int = 0
@@ -73,16 +73,14 @@ class Instr:
     nb: int = 1
     sa: int = 0
     sb: int = 0
-    xd: int = 0
     xa: int = 0
-    xb: int = 0
     rs: int = 0
     note: str = ""             # listing line, for the program dump
 
     def encode(self):
         vals = dict(op=OPCODE[self.op], d=self.d, a=self.a, b=self.b & ((1 << ADDR_W) - 1),
                     n=(self.n if self.op == "BR" else self.n - 1), na=self.na - 1, nb=self.nb - 1,
-                    sa=self.sa, sb=self.sb, xd=self.xd, xa=self.xa, xb=self.xb, rs=self.rs)
+                    sa=self.sa, sb=self.sb, xa=self.xa, rs=self.rs)
         word, pos = 0, 0
         for name, width in FIELDS:
             v = vals[name]
@@ -103,4 +101,4 @@ def decode(word):
     if op == "SHIFT" and not vals["rs"] and b >= 1 << (ADDR_W - 1):
         b -= 1 << ADDR_W
     return Instr(op, vals["d"], vals["a"], b, vals["n"] if op == "BR" else vals["n"] + 1, vals["na"] + 1,
-                 vals["nb"] + 1, vals["sa"], vals["sb"], vals["xd"], vals["xa"], vals["xb"], vals["rs"])
+                 vals["nb"] + 1, vals["sa"], vals["sb"], vals["xa"], vals["rs"])

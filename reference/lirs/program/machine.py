@@ -105,8 +105,7 @@ class Machine:
         a = self.addr(base, x)
         return to_int(self.regs[a:a + n], signed)
 
-    def write(self, base, n, v, x=0):
-        a = self.addr(base, x)
+    def write(self, a, n, v):
         self.regs[a:a + n] = to_limbs(v, n)
         if self.trace is not None:
             self.trace += [(self.pc, a + i, limb) for i, limb in enumerate(self.regs[a:a + n])]
@@ -185,7 +184,7 @@ class Machine:
         op, nxt = ins.op, self.pc + 1
         if op in isa.ALU_OPS:
             a = self.value(ins.a, ins.na, ins.sa, ins.xa)
-            b = self.value(ins.b, ins.nb, ins.sb, ins.xb)
+            b = self.value(ins.b, ins.nb, ins.sb, 0)
             if op == "SHIFT":
                 s = b if ins.rs else ins.b
                 r = a >> s if s >= 0 else a << -s
@@ -195,9 +194,9 @@ class Machine:
                 r = {"ADD": a + b, "SUB": a - b, "CMP": a - b, "AND": a & b, "OR": a | b, "MUL": a * b}[op]
             self.flags(r, ins.n)
             if op != "CMP":
-                self.write(ins.d, ins.n, r, ins.xd)
+                self.write(ins.d, ins.n, r)
         elif op == "IN":
-            self.write(ins.d, ins.n, to_int([self.port_in(ins.a + j) for j in range(ins.n)], False), ins.xd)
+            self.write(ins.d, ins.n, to_int([self.port_in(ins.a + j) for j in range(ins.n)], False))
         elif op == "OUT":
             v = to_limbs(self.value(ins.a, ins.na, ins.sa, ins.xa), ins.n)
             for j in range(ins.n):

@@ -190,7 +190,6 @@ module lirs_regs #(
         else if (s_axil_arvalid & s_axil_arready) r_sel <= decode({s_axil_araddr[7:2], 2'b00});
         if (r_go) s_axil_rdata <= rword;
     end
-    assign page_busy = need;
     genvar g;
     generate
         for (g = P_FIRST; g <= P_LAST; g = g + 1) begin : page_word
@@ -203,11 +202,22 @@ module lirs_regs #(
         end
     endgenerate
 
-    // The pages: a register at its word address
+    // The pages: a register at its word address, written a cycle after its read (registered: the
+    // read multiplexer does not reach the block RAM); a page is busy until its last write
     wire [3:0]  c_word = ADDRS[8 * c_k + 2 +: 4];
+    reg         p_we;
+    reg  [5:0]  p_addr;
+    reg  [15:0] p_data;
+    reg  [1:0]  p_busy;                 // need | the bank of p_we, as a flip-flop (it gates the descriptor)
+    always @(posedge clk) begin
+        p_we   <= c_on & ~rst;
+        p_addr <= {c_bank, c_word, c_h};
+        p_data <= c_h ? rword[31:16] : rword[15:0];
+        p_busy <= rst ? 2'b00 : ((need | sofs) & ~({1'b0, c_end} << c_bank)) | ({1'b0, c_on} << c_bank);
+    end
+    assign page_busy = p_busy;
     sdp_ram #(.DEPTH(64), .DW(16)) u_pages (
-        .clk(clk), .we(c_on), .waddr({c_bank, c_word, c_h}), .wdata(c_h ? rword[31:16] : rword[15:0]),
-        .raddr({page_bank, page_addr}), .rdata(page_data));
+        .clk(clk), .we(p_we), .waddr(p_addr), .wdata(p_data), .raddr({page_bank, page_addr}), .rdata(page_data));
 `ifdef FORMAL
     // AXI4-Lite slave properties (SymbiYosys, rtl/formal/lirs_regs.sby). As the top of a proof the
     // master is assumed AXI-compliant; inside a larger proof the same rules are checked.
@@ -296,6 +306,7 @@ module lirs_regs #(
         // a waiting page is what the registers are, or will be once a write before it applies
         for (fb = 0; fb < 2; fb = fb + 1)
             if (need[fb]) assert(((w_go && !pre[fb]) ? f_applied : rw) == f_page[fb]);
+        assert(p_busy == (need | ({1'b0, p_we} << p_addr[5])));
         if (c_on) begin
             assert(c_k >= P_FIRST[3:0] && c_k <= P_LAST[3:0] && need[c_bank] && r_sel == 1 << c_k);
             assert(rw == f_page[c_bank] && (!w_go || pre[c_bank]));

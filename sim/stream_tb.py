@@ -400,7 +400,7 @@ class Video:
 
 class PageSide:
     """lirs_regs' side of lirs_stream: after each SOF its bank's register page is busy for 1 .. 16
-    cycles (a copy takes 15); no descriptor of a bank may be offered while its page is busy."""
+    cycles (a copy takes 16); no descriptor of a bank may be offered while its page is busy."""
 
     def __init__(self, dut, rng):
         self.dut, self.rng = dut, rng

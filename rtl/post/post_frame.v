@@ -49,7 +49,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     input  wire [XW-1:0]     desc_xmax;
     input  wire [YW-1:0]     desc_ymin;
     input  wire [YW-1:0]     desc_ymax;
-    output reg  [4:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
+    output wire [4:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
     input  wire [15:0]       cfg_data;         // ... two cycles after the address
     output wire [RW-1:0]     rd_addr;
     input  wire [YW+2*XW-1:0] rd_data;
@@ -81,32 +81,10 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     // ---------------------------------------------------------------- input ports (three cycles)
     // the descriptor's limbs, as the stream holds them from take_frame to free_descriptor (the program
     // reads no port after free_descriptor; lirs.program.machine checks it); zero limbs cost nothing.
-    // The registers latched at the frame's SOF come from its page: a limb of a register is a half of
-    // its word.
-    localparam [7:0] W_ALPHA = `LIRS_REG_ALPHA >> 2, W_ITER = `LIRS_REG_ITER_LIMIT >> 2, W_EQ = `LIRS_REG_EQ_THR >> 2,
-                     W_CS = `LIRS_REG_CS_THR >> 2, W_ISO = `LIRS_REG_ISO_THR >> 2, W_AREA = `LIRS_REG_MIN_AREA >> 2,
-                     W_REF = `LIRS_REG_REF_ANGLE >> 2;    // word addresses
-    reg          cfg_hit;
-    always @* begin
-        cfg_hit  = 1'b1;
-        cfg_addr = 5'd0;
-        case (in_addr[5:0])
-            PIN_DESC_ALPHA:          cfg_addr = {W_ALPHA[3:0], 1'b0};
-            PIN_DESC_ALPHA + 1:      cfg_addr = {W_ALPHA[3:0], 1'b1};
-            PIN_DESC_ITER_LIMIT:     cfg_addr = {W_ITER[3:0], 1'b0};
-            PIN_DESC_EQ_THR:         cfg_addr = {W_EQ[3:0], 1'b0};
-            PIN_DESC_EQ_THR + 1:     cfg_addr = {W_EQ[3:0], 1'b1};
-            PIN_DESC_CS_THR:         cfg_addr = {W_CS[3:0], 1'b0};
-            PIN_DESC_CS_THR + 1:     cfg_addr = {W_CS[3:0], 1'b1};
-            PIN_DESC_ISO_THR:        cfg_addr = {W_ISO[3:0], 1'b0};
-            PIN_DESC_ISO_THR + 1:    cfg_addr = {W_ISO[3:0], 1'b1};
-            PIN_DESC_MIN_AREA:       cfg_addr = {W_AREA[3:0], 1'b0};
-            PIN_DESC_MIN_AREA + 1:   cfg_addr = {W_AREA[3:0], 1'b1};
-            PIN_DESC_REF_ANGLE:      cfg_addr = {W_REF[3:0], 1'b0};
-            PIN_DESC_REF_ANGLE + 1:  cfg_addr = {W_REF[3:0], 1'b1};
-            default:                 cfg_hit  = 1'b0;
-        endcase
-    end
+    // The registers latched at the frame's SOF are ports from PIN_PAGE_BASE: its page in lirs_regs,
+    // {word address, half} (post_ports.vh).
+    wire         cfg_hit = (in_addr[9:5] == PIN_PAGE_BASE[9:5]);
+    assign       cfg_addr = in_addr[4:0];
     reg  [16*64-1:0] dflat;
     always @* begin
         dflat = {16 * 64{1'b0}};
@@ -149,7 +127,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         if (cfg_on[1]) in_or = in_or | cfg_data;
     end
     always @(posedge clk) begin
-        for (k = 0; k < 64; k = k + 1) in_sel[k] <= (in_addr[5:0] == k[5:0]);
+        for (k = 0; k < 64; k = k + 1) in_sel[k] <= !cfg_hit && (in_addr[5:0] == k[5:0]);
         in_grp  <= in_grp_n;
         cfg_on  <= {cfg_on[0], cfg_hit};
         in_data <= in_or;
@@ -192,6 +170,5 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     // busy unless the engine waits for a frame and no record waits or leaves (registered: STATUS reads
     // it a cycle late, and the AXI4-Lite read path starts at a flip-flop)
     always @(posedge clk) busy <= !(ev_valid && ev_code == E_TAKE && !desc_valid) || pack_busy;
-    wire unused = &{1'b0, in_addr[9:6]};
 endmodule
 `default_nettype wire

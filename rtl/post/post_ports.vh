@@ -13,23 +13,23 @@ localparam PIN_DESC_XMAX = 6, PIN_DESC_XMAX_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_YMIN = 7, PIN_DESC_YMIN_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_YMAX = 8, PIN_DESC_YMAX_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_N_LINES = 9, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
-localparam PIN_DESC_ALPHA = 10, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
-localparam PIN_DESC_ITER_LIMIT = 12, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
-localparam PIN_DESC_EQ_THR = 13, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
-localparam PIN_DESC_CS_THR = 15, PIN_DESC_CS_THR_LIMBS = 2;  // 17 bits
-localparam PIN_DESC_ISO_THR = 17, PIN_DESC_ISO_THR_LIMBS = 2;  // 17 bits
-localparam PIN_DESC_MIN_AREA = 19, PIN_DESC_MIN_AREA_LIMBS = 2;  // 32 bits
-localparam PIN_DESC_REF_ANGLE = 21, PIN_DESC_REF_ANGLE_LIMBS = 2;  // 24 bits
-localparam PIN_DESC_M00 = 23, PIN_DESC_M00_LIMBS = 2;  // 25 bits
-localparam PIN_DESC_M10 = 25, PIN_DESC_M10_LIMBS = 3;  // 37 bits
-localparam PIN_DESC_M01 = 28, PIN_DESC_M01_LIMBS = 3;  // 37 bits
-localparam PIN_DESC_M20 = 31, PIN_DESC_M20_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M11 = 35, PIN_DESC_M11_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M02 = 39, PIN_DESC_M02_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M30 = 43, PIN_DESC_M30_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M21 = 47, PIN_DESC_M21_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M12 = 51, PIN_DESC_M12_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M03 = 55, PIN_DESC_M03_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M00 = 10, PIN_DESC_M00_LIMBS = 2;  // 25 bits
+localparam PIN_DESC_M10 = 12, PIN_DESC_M10_LIMBS = 3;  // 37 bits
+localparam PIN_DESC_M01 = 15, PIN_DESC_M01_LIMBS = 3;  // 37 bits
+localparam PIN_DESC_M20 = 18, PIN_DESC_M20_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M11 = 22, PIN_DESC_M11_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M02 = 26, PIN_DESC_M02_LIMBS = 4;  // 49 bits
+localparam PIN_DESC_M30 = 30, PIN_DESC_M30_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M21 = 34, PIN_DESC_M21_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M12 = 38, PIN_DESC_M12_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_M03 = 42, PIN_DESC_M03_LIMBS = 4;  // 61 bits
+localparam PIN_DESC_ALPHA = 70, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
+localparam PIN_DESC_ITER_LIMIT = 72, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
+localparam PIN_DESC_EQ_THR = 74, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_CS_THR = 76, PIN_DESC_CS_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_ISO_THR = 78, PIN_DESC_ISO_THR_LIMBS = 2;  // 17 bits
+localparam PIN_DESC_MIN_AREA = 80, PIN_DESC_MIN_AREA_LIMBS = 2;  // 32 bits
+localparam PIN_DESC_REF_ANGLE = 82, PIN_DESC_REF_ANGLE_LIMBS = 2;  // 24 bits
 localparam POUT_REC_FLAGS = 0, POUT_REC_FLAGS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FRAME_ID = 1, POUT_REC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam POUT_REC_WIDTH = 2, POUT_REC_WIDTH_LIMBS = 1;  // 16 bits
@@ -59,7 +59,7 @@ localparam POUT_REC_C21 = 60, POUT_REC_C21_LIMBS = 2;  // 24 bits
 localparam POUT_REC_OVERLAP = 62, POUT_REC_OVERLAP_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_SMALL = 64, POUT_REC_AREA_SMALL_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_LARGE = 66, POUT_REC_AREA_LARGE_LIMBS = 2;  // 32 bits
-localparam PIN_DESC_LIMBS = 59;
+localparam PIN_DESC_LIMBS = 46, PIN_PAGE_BASE = 64;
 localparam POUT_REC_HALVES = 68;
 localparam V_WALK_Q = 164, V_WALK_Q_LIMBS = 3;
 localparam V_WALK_R = 167, V_WALK_R_LIMBS = 3;

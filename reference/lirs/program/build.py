@@ -64,7 +64,8 @@ def ports_vh(prog):
             for name, (addr, limbs, width, _) in fields.items():
                 key = f"P{title}_{space.upper()}_{name.upper()}"
                 lines.append(f"localparam {key} = {addr}, {key}_LIMBS = {limbs};  // {width} bits")
-    lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS};", f"localparam POUT_REC_HALVES = {ports.REC_HALVES};"]
+    lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS}, PIN_PAGE_BASE = {ports.PAGE_BASE};",
+              f"localparam POUT_REC_HALVES = {ports.REC_HALVES};"]
     lines += [f"localparam V_{name.upper()} = {prog.symbols[name].addr}, V_{name.upper()}_LIMBS = "
               f"{prog.symbols[name].limbs};" for name in ports.WALK_VARS]
     lines += ["/* verilator lint_on UNUSEDPARAM */", ""]

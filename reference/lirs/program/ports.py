@@ -1,14 +1,16 @@
 # SPDX-License-Identifier: Apache-2.0
 """The ports of the post-frame engine: what IN reads and OUT writes, limb by limb.
 
-Input ports: the frame descriptor the streaming stage hands over (desc.*). Output ports: the record
-buffer (rec.*, one address per 16-bit half-word of the record, SPEC 6.2). Every field has the width it
-has at the largest parameter set; smaller cores pad with zeros. table_walk reads and writes its
+Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over, from DESC_BASE,
+and the registers latched at the frame's SOF, which post_frame reads from the frame's page in lirs_regs
+(PAGE_BASE + 2 x the register's word address + the half). Output ports: the record buffer (rec.*, one
+address per 16-bit half-word of the record, SPEC 6.2). Every field has the width it has at the largest
+parameter set; smaller cores pad with zeros. table_walk reads and writes its
 variables in the register file itself (WALK_VARS). rtl/post/post_ports.vh is generated from these tables
 (python -m lirs.program).
 """
 
-from ..fixed.layout import FIELDS, RECORD_WORDS
+from ..fixed.layout import FIELDS, RECORD_WORDS, REGS
 from ..fixed.params import LARGEST, Params
 
 P = Params(**LARGEST)
@@ -17,8 +19,6 @@ P = Params(**LARGEST)
 DESC = [
     ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_runs", P.RW, 0),
     ("xmin", P.XW, 0), ("xmax", P.XW, 0), ("ymin", P.YW, 0), ("ymax", P.YW, 0), ("n_lines", 4, 0),
-    ("alpha", 24, 0), ("iter_limit", 8, 0), ("eq_thr", 17, 0), ("cs_thr", 17, 0), ("iso_thr", 17, 0),
-    ("min_area", 32, 0), ("ref_angle", 24, 0),
     *[(f"m{p}{q}", P.MW(p, q), 0) for p, q in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2), (3, 0), (2, 1),
                                                (1, 2), (0, 3))],
 ]
@@ -26,7 +26,10 @@ DESC = [
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
 
-DESC_BASE, REC_BASE = 0, 0
+# the registers of a page (lirs_regs copies ALPHA .. REF_ANGLE, its rw registers after FRAME_H)
+PAGED = ("ALPHA", "ITER_LIMIT", "EQ_THR", "CS_THR", "ISO_THR", "MIN_AREA", "REF_ANGLE")
+
+DESC_BASE, PAGE_BASE, REC_BASE = 0, 64, 0
 
 
 def limbs(width):
@@ -51,7 +54,17 @@ def record_space():
     return out
 
 
-INPUTS = {"desc": space(DESC, DESC_BASE)}
+def page_space():
+    """Paged registers as input ports: a page holds 16 words of two halves."""
+    out = {}
+    for name in PAGED:
+        offset, _, _, width = REGS[name]
+        assert offset >> 2 < 16 and limbs(width) <= 2
+        out[name.lower()] = (PAGE_BASE + 2 * (offset >> 2), limbs(width), width, 0)
+    return out
+
+
+INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}}
 OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
 REC_HALVES = 2 * RECORD_WORDS

@@ -7,10 +7,10 @@
 // two writes of a SOF beat that cuts the previous frame's open line and opens a one-pixel line.
 //
 // Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (three
-// cycles after the close event, when the last writes of moment_acc and of this table are done, and
-// once lirs_regs has latched the bank's register page) -> held by the post-frame stage (desc
-// accepted) -> free (rd_release). Descriptors are issued in frame order. The read port addresses the bank of the descriptor accepted most recently (also in
-// the cycle of the accept); its data follows two cycles after the address (sdp_ram's data register).
+// cycles after the close, once moment_acc's and this table's last writes are done and lirs_regs has
+// latched the bank's register page) -> held by the post-frame stage (desc accepted) -> free
+// (rd_release). Descriptors come in frame order. The read port addresses the bank of the descriptor
+// accepted last (also in the accept's cycle); its data follows its address by two cycles (sdp_ram).
 module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_cut, ev_cut_y, alloc,
                   next_bank, next_free, ev_close, page_busy, desc_valid, desc_ready, desc_bank, desc_n_runs,
                   desc_full, rd_addr, rd_data, rd_release);

@@ -10,8 +10,8 @@
 // ones (ALPHA .. REF_ANGLE) into the page of the SOF's line-table bank, a block RAM the post-frame
 // stage reads (page_*: 16-bit halves at {bank, word address, half}, data two cycles after the
 // address). A page is copied through the read multiplexer, one half a cycle, after the SOF; until it
-// is complete, page_busy holds the bank's descriptor back and AXI requests wait. A write answered in
-// or after the SOF's cycle applies after the page is copied, as a latch in that cycle would have it.
+// is complete, page_busy holds the bank's descriptor back and AXI requests wait. A write taken in the
+// SOF's cycle or the one before applies after the page is copied, as a latch in the SOF's cycle would.
 module lirs_regs #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
@@ -87,7 +87,7 @@ module lirs_regs #(
     reg [3:0]  w_strb;
     reg [31:0] w_data;
     reg [1:0]  need;                     // per bank: its page waits for the copy, or is being copied
-    reg [1:0]  done;                     // per bank: its copy ends in this cycle
+    reg [1:0]  done;                     // per bank: its copy ended in the last cycle
     reg        w_first;                  // w_go's first cycle
     wire [1:0] sofs  = {sof & sof_bank, sof & ~sof_bank};
     wire [1:0] pre   = (w_first ? need | sofs : w_pre) & ~done;   // a SOF in its first cycle comes before
@@ -267,10 +267,9 @@ module lirs_regs #(
         if (!$past(w_go))
             assert($stable(rw));
     end
-    // a full-word write to THRESHOLD sets its low 8 bits
+    // a full-word write to THRESHOLD sets its low 8 bits (when no page copy comes before it)
     reg f_past2 = 1'b0;
     always @(posedge clk) f_past2 <= f_past;
-    // (when no SOF comes before it)
     always @(posedge clk) if (f_past2 && !$past(rst, 2) && !$past(rst) && $past(s_axil_awvalid && s_axil_awready, 2)
                               && $past(s_axil_awaddr[7:2], 2) == `LIRS_REG_THRESHOLD >> 2 && $past(s_axil_wstrb, 2) == 4'hF
                               && $past(need == 2'b00 && !sof))
@@ -286,7 +285,8 @@ module lirs_regs #(
         f_applied = rw;
         for (fk = 0; fk < NRW; fk = fk + 1)
             for (fb = 0; fb < 4; fb = fb + 1)
-                if (w_sel[fk] && w_strb[fb]) f_applied[32 * fk + 8 * fb +: 8] = w_data[8 * fb +: 8] & MASKS[32 * fk + 8 * fb +: 8];
+                if (w_sel[fk] && w_strb[fb])
+                    f_applied[32 * fk + 8 * fb +: 8] = w_data[8 * fb +: 8] & MASKS[32 * fk + 8 * fb +: 8];
     end
     always @(posedge clk)
         if (rst) f_ref <= RESETS;

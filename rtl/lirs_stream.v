@@ -7,9 +7,9 @@
 module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
                    s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, sof,
                    sof_bank, page_busy, desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags,
-                   desc_width, desc_height,
-                   desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30,
-                   desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, rd_addr, rd_data, rd_release, in_frame, dropped);
+                   desc_width, desc_height, desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20,
+                   desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax,
+                   desc_ymin, desc_ymax, rd_addr, rd_data, rd_release, in_frame, dropped);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;

@@ -16,8 +16,8 @@
 // than their limbs read as zero-extended.
 module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, desc_width, desc_height,
                    desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21,
-                   desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, cfg_addr, cfg_data, rd_addr, rd_data,
-                   rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
+                   desc_m12, desc_m03, desc_xmin, desc_xmax, desc_ymin, desc_ymax, cfg_addr, cfg_data, rd_addr,
+                   rd_data, rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;

@@ -18,9 +18,10 @@ from lirs.fixed.cases import random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
+from lirs.program.ports import PAGED
 
-STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs; lirs_regs pages the others
-POST_REGS = ("ALPHA", "ITER_LIMIT", "EQ_THR", "CS_THR", "ISO_THR", "MIN_AREA", "REF_ANGLE")
+POST_REGS = PAGED                                   # lirs_regs pages them
+STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs
 REG_WIDTHS = {"CTRL": 1, "THRESHOLD": 8, "FRAME_H": 16, "ALPHA": 24, "ITER_LIMIT": 8, "EQ_THR": 17,
               "CS_THR": 17, "ISO_THR": 17, "MIN_AREA": 32, "REF_ANGLE": 24}
 

@@ -211,15 +211,14 @@ async def pages_latch_at_sof(dut):
                 sofs.append((clock[0], int(dut.sof_bank.value)))
 
     def expected(cycle):
-        regs = dict(FrameCtrl(params()).regs)
+        model = FrameCtrl(params())
         for c, addr, data, strb in taken:
             name = OFFSETS.get(addr & ~3)
             if c <= cycle - 2 and name in RW:
-                old = regs[name].to_bytes(4, "little")
-                new = data.to_bytes(4, "little")
+                old, new = model.regs[name].to_bytes(4, "little"), data.to_bytes(4, "little")
                 merged = bytes(new[i] if strb >> i & 1 else old[i] for i in range(4))
-                regs[name] = int.from_bytes(merged, "little") & ((1 << REGS[name][3]) - 1)
-        return regs
+                model.write(name, int.from_bytes(merged, "little"))
+        return model.regs
 
     async def writer():
         while not stop:

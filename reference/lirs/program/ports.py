@@ -26,8 +26,9 @@ DESC = [
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
 
-# the registers of a page (lirs_regs copies ALPHA .. REF_ANGLE, its rw registers after FRAME_H)
-PAGED = ("ALPHA", "ITER_LIMIT", "EQ_THR", "CS_THR", "ISO_THR", "MIN_AREA", "REF_ANGLE")
+# the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. REF_ANGLE)
+_RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
+PAGED = tuple(_RW[_RW.index("FRAME_H") + 1:])
 
 DESC_BASE, PAGE_BASE, REC_BASE = 0, 64, 0
 
@@ -65,6 +66,7 @@ def page_space():
 
 
 INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}}
+assert sum(limbs(w) for _, w, _ in DESC) <= PAGE_BASE and PAGE_BASE % 32 == 0   # post_frame decodes bits 9:5
 OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
 REC_HALVES = 2 * RECORD_WORDS

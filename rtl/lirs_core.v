@@ -77,16 +77,8 @@ module lirs_core #(
     wire                      desc_valid, desc_ready, rd_release;
     wire [15:0]               desc_frame_id, desc_flags, desc_width, desc_height;
     wire [RW-1:0]             desc_n_runs;
-    wire [XW+YW:0]            desc_m00;
-    wire [2*XW+YW:0]          desc_m10;
-    wire [XW+2*YW:0]          desc_m01;
-    wire [3*XW+YW:0]          desc_m20;
-    wire [2*XW+2*YW:0]        desc_m11;
-    wire [XW+3*YW:0]          desc_m02;
-    wire [4*XW+YW:0]          desc_m30;
-    wire [3*XW+2*YW:0]        desc_m21;
-    wire [2*XW+3*YW:0]        desc_m12;
-    wire [XW+4*YW:0]          desc_m03;
+    wire                      desc_next;
+    wire [15:0]               desc_limb;
     wire [XW-1:0]             desc_xmin, desc_xmax;
     wire [YW-1:0]             desc_ymin, desc_ymax;
     wire [RW-1:0]             rd_addr;
@@ -102,9 +94,7 @@ module lirs_core #(
         .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
-        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
-        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_next(desc_next), .desc_limb(desc_limb),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
@@ -130,9 +120,7 @@ module lirs_core #(
         .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
-        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
-        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .desc_next(desc_next), .desc_limb(desc_limb),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
         .cfg_addr(page_addr), .cfg_data(page_data), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),

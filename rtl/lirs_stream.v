@@ -7,8 +7,7 @@
 module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
                    s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, sof,
                    sof_bank, page_busy, desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags,
-                   desc_width, desc_height, desc_n_runs, desc_m00, desc_m10, desc_m01, desc_m20,
-                   desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03, desc_xmin, desc_xmax,
+                   desc_width, desc_height, desc_n_runs, desc_next, desc_limb, desc_xmin, desc_xmax,
                    desc_ymin, desc_ymax, rd_addr, rd_data, rd_release, in_frame, dropped);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
@@ -29,23 +28,15 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     output wire               sof_bank;    // ... into this bank
     input  wire [1:0]         page_busy;   // per bank: the page is not yet latched (holds the descriptor)
     output wire               desc_valid;
-    input  wire               desc_ready;
+    input  wire               desc_ready;  // only with desc_valid (post_frame's, rtl/formal/post_frame.sby)
     output wire               desc_bank;
     output wire [15:0]        desc_frame_id;
     output wire [15:0]        desc_flags;
     output wire [15:0]        desc_width;
     output wire [15:0]        desc_height;
     output wire [RW-1:0]      desc_n_runs;
-    output wire [MW00-1:0]    desc_m00;
-    output wire [MW10-1:0]    desc_m10;
-    output wire [MW01-1:0]    desc_m01;
-    output wire [MW20-1:0]    desc_m20;
-    output wire [MW11-1:0]    desc_m11;
-    output wire [MW02-1:0]    desc_m02;
-    output wire [MW30-1:0]    desc_m30;
-    output wire [MW21-1:0]    desc_m21;
-    output wire [MW12-1:0]    desc_m12;
-    output wire [MW03-1:0]    desc_m03;
+    input  wire               desc_next;   // the moments, a limb at a time (moment_acc)
+    output wire [15:0]        desc_limb;
     output wire [XW-1:0]      desc_xmin;
     output wire [XW-1:0]      desc_xmax;
     output wire [YW-1:0]      desc_ymin;
@@ -82,10 +73,8 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     moment_acc #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_moment_acc (
         .clk(clk), .rst(rst),
         .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
-        .ev_y(ev_y), .ev_eol(ev_eol), .ev_close(ev_close), .desc_take(desc_valid & desc_ready),
-        .desc_m00(desc_m00), .desc_m10(desc_m10), .desc_m01(desc_m01), .desc_m20(desc_m20),
-        .desc_m11(desc_m11), .desc_m02(desc_m02), .desc_m30(desc_m30), .desc_m21(desc_m21),
-        .desc_m12(desc_m12), .desc_m03(desc_m03),
+        .ev_y(ev_y), .ev_eol(ev_eol), .ev_close(ev_close), .desc_take(desc_ready),
+        .desc_next(desc_next), .desc_limb(desc_limb),
         .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax)
     );
 

@@ -15,9 +15,10 @@
 // restart; a frame closed by its line end is copied once its sums are final, or, if the snapshot still
 // holds the previous frame, at that frame's desc_take. No sums are lost: a SOF is accepted only when its
 // line-table bank is free, so the frame two before it has been taken, and at most one frame waits.
-module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_close, desc_take, desc_m00,
-                  desc_m10, desc_m01, desc_m20, desc_m11, desc_m02, desc_m30, desc_m21, desc_m12, desc_m03,
-                  desc_xmin, desc_xmax, desc_ymin, desc_ymax);
+// The moments leave the snapshot a 16-bit limb at a time (desc_limb, the next one after desc_next):
+// m00 .. m03 in the order of the ports, each in ceil(MW / 16) limbs, least significant first.
+module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_close, desc_take, desc_next,
+                  desc_limb, desc_xmin, desc_xmax, desc_ymin, desc_ymax);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;  // unused here: lirs_widths.vh takes all three sizes
@@ -34,16 +35,8 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     input  wire            ev_eol;
     input  wire [1:0]      ev_close;   // per bank: its frame closed with the event
     input  wire            desc_take;  // the offered descriptor is accepted
-    output wire [MW00-1:0] desc_m00;
-    output wire [MW10-1:0] desc_m10;
-    output wire [MW01-1:0] desc_m01;
-    output wire [MW20-1:0] desc_m20;
-    output wire [MW11-1:0] desc_m11;
-    output wire [MW02-1:0] desc_m02;
-    output wire [MW30-1:0] desc_m30;
-    output wire [MW21-1:0] desc_m21;
-    output wire [MW12-1:0] desc_m12;
-    output wire [MW03-1:0] desc_m03;
+    input  wire            desc_next;  // the snapshot's moments shift by a limb
+    output wire [15:0]     desc_limb;
     output wire [XW-1:0]   desc_xmin;
     output wire [XW-1:0]   desc_xmax;
     output wire [YW-1:0]   desc_ymin;
@@ -194,16 +187,38 @@ module moment_acc (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
         end
     end
 
-    localparam SNAP_W = MW00 + MW10 + MW20 + MW30 + MW01 + MW11 + MW21 + MW02 + MW12 + MW03 + 1 + 2 * XW + 2 * YW;
-    reg  [SNAP_W-1:0] snap;
-    wire              s_any;
-    wire [XW-1:0]     s_xmin, s_xmax;
-    wire [YW-1:0]     s_ymin, s_ymax;
-    always @(posedge clk)
-        if (load)
-            snap <= {a00, a10, a20, a30, a01, a11, a21, a02, a12, a03, a_any, a_xmin, a_xmax, a_ymin, a_ymax};
-    assign {desc_m00, desc_m10, desc_m20, desc_m30, desc_m01, desc_m11, desc_m21, desc_m02, desc_m12, desc_m03,
-            s_any, s_xmin, s_xmax, s_ymin, s_ymax} = snap;
+    // the moments limb-aligned (limbs above a moment's width are zero), and the bounding box
+    localparam L00 = (MW00 + 15) / 16, L10 = (MW10 + 15) / 16, L01 = (MW01 + 15) / 16, L20 = (MW20 + 15) / 16,
+               L11 = (MW11 + 15) / 16, L02 = (MW02 + 15) / 16, L30 = (MW30 + 15) / 16, L21 = (MW21 + 15) / 16,
+               L12 = (MW12 + 15) / 16, L03 = (MW03 + 15) / 16;
+    localparam O10 = 16 * L00, O01 = O10 + 16 * L10, O20 = O01 + 16 * L01, O11 = O20 + 16 * L20,
+               O02 = O11 + 16 * L11, O30 = O02 + 16 * L02, O21 = O30 + 16 * L30, O12 = O21 + 16 * L21,
+               O03 = O12 + 16 * L12, SNAP_M = O03 + 16 * L03;
+    reg  [SNAP_M-1:0] m_flat, snap_m;
+    always @* begin
+        m_flat = {SNAP_M{1'b0}};
+        m_flat[0 +: MW00]   = a00;
+        m_flat[O10 +: MW10] = a10;
+        m_flat[O01 +: MW01] = a01;
+        m_flat[O20 +: MW20] = a20;
+        m_flat[O11 +: MW11] = a11;
+        m_flat[O02 +: MW02] = a02;
+        m_flat[O30 +: MW30] = a30;
+        m_flat[O21 +: MW21] = a21;
+        m_flat[O12 +: MW12] = a12;
+        m_flat[O03 +: MW03] = a03;
+    end
+    reg               s_any;
+    reg  [XW-1:0]     s_xmin, s_xmax;
+    reg  [YW-1:0]     s_ymin, s_ymax;
+    // desc_next selects (a flip-flop in post_frame, load is not): the two never meet, since a descriptor
+    // shifts while it is offered and before its take, and the snapshot loads while none is, or at the take
+    always @(posedge clk) begin
+        if (desc_next) snap_m <= snap_m >> 16;
+        else if (load) snap_m <= m_flat;
+        if (load) {s_any, s_xmin, s_xmax, s_ymin, s_ymax} <= {a_any, a_xmin, a_xmax, a_ymin, a_ymax};
+    end
+    assign desc_limb = snap_m[15:0];
     assign desc_xmin = s_any ? s_xmin : {XW{1'b0}};
     assign desc_xmax = s_any ? s_xmax : {XW{1'b0}};
     assign desc_ymin = s_any ? s_ymin : {YW{1'b0}};

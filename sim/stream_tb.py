@@ -18,7 +18,7 @@ from lirs.fixed.cases import random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
-from lirs.program.ports import PAGED
+from lirs.program.ports import MOMENTS, PAGED
 
 POST_REGS = PAGED                                   # lirs_regs pages them
 STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs
@@ -30,6 +30,37 @@ def params():
     """The parameters the DUT was built with (simlib passes them as PARAM_<name>)."""
     names = ("MAX_W", "MAX_H", "MAX_RUNS")
     return Params(**{k: int(os.environ[f"PARAM_{k}"]) for k in names if f"PARAM_{k}" in os.environ})
+
+
+def moment_limbs(p):
+    """(moment, limbs) in the order moment_acc shifts its snapshot out: ceil(MW / 16) limbs each."""
+    return [(m, -(-p.MW(int(m[1]), int(m[2])) // 16)) for m in MOMENTS]
+
+
+def moments_vector(fields, p):
+    """The moments of fields as moment_acc's snapshot holds them: limb-aligned, m00 in the lowest limbs."""
+    v, at = 0, 0
+    for name, n in moment_limbs(p):
+        v |= fields[name] << (16 * at)
+        at += n
+    return v
+
+
+async def shift_moments(dut):
+    """Read the descriptor's moments limb by limb (desc_limb, desc_next), from a falling edge; returns
+    at the falling edge after the last shift with desc_next low."""
+    out = {}
+    for name, n in moment_limbs(params()):
+        v = 0
+        for i in range(n):
+            await FallingEdge(dut.clk)
+            v |= int(dut.desc_limb.value) << (16 * i)
+            dut.desc_next.value = 1
+            await RisingEdge(dut.clk)
+        out[name] = v
+    await FallingEdge(dut.clk)
+    dut.desc_next.value = 0
+    return out
 
 
 def scale():
@@ -60,9 +91,11 @@ def accept_wait(ready):
 
 def bank_wait(p, ready, hold):
     """Cycles a SOF may wait for a bank while PostSide holds both: the older frame's descriptor comes
-    four cycles after its close, is accepted (accept_wait), its n_runs <= MAX_RUNS runs are read (two
-    cycles of read latency), it is held (hold) and released. Twice that, as margin."""
-    return 2 * (4 + accept_wait(ready) + p.MAX_RUNS + 2 + hold + 2)
+    four cycles after its close, its moments are shifted out, it is accepted (accept_wait), its
+    n_runs <= MAX_RUNS runs are read (two cycles of read latency), it is held (hold) and released.
+    Twice that, as margin."""
+    shift = sum(n for _, n in moment_limbs(p)) + 1
+    return 2 * (4 + shift + accept_wait(ready) + p.MAX_RUNS + 2 + hold + 2)
 
 
 async def wait_for(dut, cond, limit, what):
@@ -421,24 +454,28 @@ class PageSide:
 
 
 class PostSide:
-    """The post-frame stage's side of the descriptor and line-table ports: accepts descriptors under
-    random backpressure, checks they hold still while waiting, reads the whole bank (in a random
-    order), holds the bank a random time, then pulses rd_release. While it offers desc_ready the read
-    address is 0: what it returns after an accept must already be the new bank's run 0."""
+    """The post-frame stage's side of the descriptor and line-table ports: shifts the moments out of
+    each descriptor once offered (as take_frame does) if fields has them, then accepts it under random backpressure,
+    checks that its other fields hold still while waiting, reads the whole bank (in a random order),
+    holds the bank a random time, then pulses rd_release. While it offers desc_ready the read address
+    is 0: what it returns after an accept must already be the new bank's run 0."""
 
     def __init__(self, dut, rng, fields, ready=0.5, hold=8):
         self.dut, self.rng, self.ready, self.hold = dut, rng, ready, hold
-        self.fields = {name: getattr(dut, "desc_" + name) for name in fields}
+        self.fields = {name: getattr(dut, "desc_" + name) for name in fields if name not in MOMENTS}
+        self.shift = any(name in MOMENTS for name in fields)
         self.got = []                # (descriptor fields, runs list)
         dut.desc_ready.value = 0
+        if self.shift:
+            dut.desc_next.value = 0
         dut.rd_release.value = 0
         dut.rd_addr.value = 0
 
     async def run(self):
         dut, clk = self.dut, self.dut.clk
-        waiting = None
+        waiting, moments = None, None
         while True:
-            take = self.rng.random() < self.ready
+            take = moments is not None and self.rng.random() < self.ready
             dut.desc_ready.value = take
             dut.rd_addr.value = 0
             await RisingEdge(clk)
@@ -450,8 +487,11 @@ class PostSide:
             assert waiting is None or desc == waiting, f"descriptor changed while waiting: {waiting} -> {desc}"
             if not take:
                 waiting = desc
+                if moments is None:
+                    moments = await shift_moments(dut) if self.shift else {}
                 continue
-            waiting = None
+            desc.update(moments)
+            waiting, moments = None, None
             dut.desc_ready.value = 0
             await cycles(dut, 2)
             first = self.sample()

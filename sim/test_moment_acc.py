@@ -4,7 +4,8 @@
 frame_ctrl's events drive the module directly, up to one per cycle: frames of random size (1x1, 1xN,
 Nx1, lines shorter than line 0), closed by their FRAME_H-th EOL, by the next SOF or by a SOF that cuts
 the last line, back to back in alternating banks, descriptors taken late (frames closing while the
-previous one waits), and frames with the largest coordinates.
+previous one waits), and frames with the largest coordinates. Each descriptor's moments are read as
+post_frame's take_frame reads them, a limb a cycle on desc_next, the take in the cycle of the last limb.
 """
 
 import cocotb
@@ -13,8 +14,7 @@ import pytest
 import simlib
 import stream_tb as tb
 
-FIELDS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
-          "xmin", "xmax", "ymin", "ymax")
+BOX = ("xmin", "xmax", "ymin", "ymax")
 
 
 LATENCY = 3                          # a frame's results are final three cycles after its close event
@@ -30,11 +30,15 @@ async def check_frames(dut, rng, frames, idle):
     evs, want = tb.frame_events(p, frames)
     free = [True, True]
     closed = []                      # (bank, cycle of its close event), oldest first
-    state = {"last_take": -1, "due": None}
+    state = {"last_take": -1, "due": None, "limb": 0}
     got = []
+
+    shifting = {}                    # the moments read so far, while the snapshot shifts (desc_next)
+    limbs = [(m, i) for m, n in tb.moment_limbs(p) for i in range(n)]
 
     def on_cycle(cycle, ev):
         dut.desc_take.value = 0
+        dut.desc_next.value = 0
         if ev and ev["sof"]:
             free[ev["bank"]] = False
         if ev and ev["close"]:
@@ -46,13 +50,21 @@ async def check_frames(dut, rng, frames, idle):
             if state["due"] is None:
                 state["due"] = cycle + (int(rng.integers(HOLD + 1)) if rng.random() < 0.5 else 0)
             if cycle >= state["due"]:
-                got.append({f: int(getattr(dut, "desc_" + f).value) for f in FIELDS})
+                # take_frame: a limb a cycle (shifted at the next edge), then the take with the last
+                name, i = limbs[state["limb"]]
+                shifting[name] = shifting.get(name, 0) | int(dut.desc_limb.value) << (16 * i)
+                state["limb"] += 1
+                if state["limb"] < len(limbs):
+                    dut.desc_next.value = 1
+                    return
+                got.append({**shifting, **{f: int(getattr(dut, "desc_" + f).value) for f in BOX}})
+                shifting.clear()
                 free[closed.pop(0)[0]] = True
                 dut.desc_take.value = 1
-                state.update(last_take=cycle, due=None)
+                state.update(last_take=cycle, due=None, limb=0)
 
     # a SOF waits for its bank at most until the older frame's results are final and taken
-    driver = tb.Events(dut, rng, 2 * (LATENCY + HOLD + 2), idle, can_open=lambda bank: free[bank])
+    driver = tb.Events(dut, rng, 2 * (LATENCY + HOLD + 2 + len(limbs)), idle, can_open=lambda bank: free[bank])
     driver.on_cycle.append(on_cycle)
     await driver.run(evs, until=lambda: len(got) >= len(want))
     assert len(got) == len(want)

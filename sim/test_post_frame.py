@@ -25,6 +25,7 @@ from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
 from lirs.program.build import program, step_bound
 from lirs.program.machine import Machine, descriptor_fields
+from lirs.program.ports import MOMENTS
 
 SOURCES = ["../sim/tb_post_frame.v", "post/post_frame.v", "post/post_seq.v", "post/table_walk.v",
            "post/result_pack.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
@@ -216,17 +217,20 @@ class Bench:
             dut.wd_run.value = (int(y[i]) << (2 * p.XW)) | (int(b[i]) << p.XW) | int(a[i])
             await FallingEdge(dut.clk)
         dut.we_run.value = 0
-        for name, value in descriptor_fields(fd, p).items():
-            if name != "n_lines":
+        fields = descriptor_fields(fd, p)
+        for name, value in fields.items():
+            if name != "n_lines" and name not in MOMENTS:
                 getattr(dut, f"desc_{name}").value = value
+        dut.desc_moments.value = tb.moments_vector(fields, p)
         dut.desc_valid.value = 1
         await with_timeout(RisingEdge(dut.desc_ready), self.bound * CLOCK_NS, "ns")
         await FallingEdge(dut.clk)
         dut.desc_valid.value = 0
         for name in descriptor_fields(fd, p):      # once taken, the stream shows the next bank's descriptor
-            if name != "n_lines":
+            if name != "n_lines" and name not in MOMENTS:
                 sig = getattr(dut, f"desc_{name}")
                 sig.value = self.rng.getrandbits(len(sig))
+        dut.desc_moments.value = self.rng.getrandbits(len(dut.desc_moments))
 
     async def check(self, fd):
         expect = post_frame(fd, self.p)

@@ -3,9 +3,10 @@
 `include "lirs_layout.vh"
 // Port properties of lirs_stream (rtl/formal/lirs_stream.sby) at small parameters.
 //
-// Environment: the video master keeps a beat stable until it is taken; the post-frame side accepts a
-// descriptor only when it holds no bank and pulses rd_release only while it holds one (the guarantees
-// of post_frame). Everything else (configuration, read addresses, reset
+// Environment: the video master keeps a beat stable until it is taken; the post-frame side raises
+// desc_ready only while a descriptor is offered and it holds no bank, shifts the moments (desc_next)
+// only while one is offered and not in the cycle it takes it, and pulses rd_release only while it
+// holds a bank (the guarantees of post_frame). Everything else (configuration, read addresses, reset
 // at any time after the first cycle) is free.
 //
 // Checked: tready is low only during reset and for a SOF beat while both banks are taken; descriptor
@@ -13,7 +14,7 @@
 // SOF; there are never more descriptors than started frames, and a closed frame's descriptor is
 // valid at most SETTLE cycles after the last beat; every beat taken outside a frame counts in DROPPED
 // once, and a frame without geometry faults has exactly W_f x H_f beats and (F_MOMENTS, with
-// moment_acc kept) m00 = its part beats.
+// moment_acc kept) m00 = its part beats until its moments shift.
 module f_lirs_stream #(
     parameter MAX_W    = 16,
     parameter MAX_H    = 16,
@@ -30,29 +31,19 @@ module f_lirs_stream #(
     input wire [7:0]                    cfg_threshold,
     input wire [15:0]                   cfg_frame_h,
     input wire                          desc_ready,
+    input wire                          desc_next,
     input wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
     input wire                          rd_release
 );
     localparam XW = $clog2(MAX_W);
     localparam YW = $clog2(MAX_H);
     localparam RW = $clog2(MAX_RUNS + 1);
-    localparam DW = 16 * 4 + RW + (XW + YW + 1) + (2 * XW + YW + 1) + (XW + 2 * YW + 1) + (3 * XW + YW + 1)
-                    + (2 * XW + 2 * YW + 1) + (XW + 3 * YW + 1) + (4 * XW + YW + 1) + (3 * XW + 2 * YW + 1)
-                    + (2 * XW + 3 * YW + 1) + (XW + 4 * YW + 1) + 2 * XW + 2 * YW + 1;
+    localparam DW = 16 * 4 + RW + 1 + 2 * XW + 2 * YW;
 
     wire                 tready, desc_valid, desc_bank, in_frame;
     wire [15:0]          desc_frame_id, desc_flags, desc_width, desc_height;
     wire [RW-1:0]        desc_n_runs;
-    wire [XW+YW:0]       m00;
-    wire [2*XW+YW:0]     m10;
-    wire [XW+2*YW:0]     m01;
-    wire [3*XW+YW:0]     m20;
-    wire [2*XW+2*YW:0]   m11;
-    wire [XW+3*YW:0]     m02;
-    wire [4*XW+YW:0]     m30;
-    wire [3*XW+2*YW:0]   m21;
-    wire [2*XW+3*YW:0]   m12;
-    wire [XW+4*YW:0]     m03;
+    wire [15:0]          limb;               // m00 until the first desc_next (one limb at these sizes)
     wire [XW-1:0]        xmin, xmax;
     wire [YW-1:0]        ymin, ymax;
     wire [31:0]          dropped;
@@ -69,18 +60,18 @@ module f_lirs_stream #(
         .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_m00(m00), .desc_m10(m10), .desc_m01(m01), .desc_m20(m20), .desc_m11(m11), .desc_m02(m02),
-        .desc_m30(m30), .desc_m21(m21), .desc_m12(m12), .desc_m03(m03),
+        .desc_next(desc_next), .desc_limb(limb),
         .desc_xmin(xmin), .desc_xmax(xmax), .desc_ymin(ymin), .desc_ymax(ymax),
         .rd_addr(rd_addr), .rd_data(rd_data),
         .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
     wire [DW-1:0] desc = {desc_bank, desc_frame_id, desc_flags, desc_width, desc_height, desc_n_runs,
 `ifdef F_MOMENTS
-                          m00, m10, m01, m20, m11, m02, m30, m21, m12, m03, xmin, xmax, ymin, ymax};
+                          xmin, xmax, ymin, ymax};
 `else
                           {(DW - 65 - RW){1'b0}}};
 `endif
+    wire [XW+YW:0] m00 = limb[XW+YW:0];
 
     reg f_past = 1'b0;
     always @(posedge clk) f_past <= 1'b1;
@@ -92,19 +83,21 @@ module f_lirs_stream #(
 
     // frames started, descriptors taken, banks released; the post-frame side holds a bank
     reg [15:0] f_sof, f_desc, f_rel;
-    reg        f_held;
+    reg        f_held, f_shifted;             // f_shifted: the offered descriptor's moments moved
     always @(posedge clk)
         if (rst) begin
             f_sof  <= 16'd0;
             f_desc <= 16'd0;
             f_rel  <= 16'd0;
             f_held <= 1'b0;
+            f_shifted <= 1'b0;
         end else begin
             f_sof  <= f_sof + {15'd0, sof};
             f_desc <= f_desc + {15'd0, d_take};
             f_rel  <= f_rel + {15'd0, rd_release};
             if (d_take) f_held <= 1'b1;
             else if (rd_release) f_held <= 1'b0;
+            f_shifted <= !d_take && (f_shifted || desc_next);
         end
     wire [15:0] f_banks   = f_sof - f_rel;         // banks taken by frames
     wire [15:0] f_pending = f_sof - f_desc;        // started frames without a descriptor taken
@@ -113,8 +106,9 @@ module f_lirs_stream #(
     always @(posedge clk) if (f_past && !$past(rst) && $past(tvalid && !tready))
         assume(tvalid && $stable({tdata, tuser, tlast}));
     always @(*) begin
-        assume(!(desc_ready && f_held));
+        assume(!(desc_ready && (f_held || !desc_valid)));
         assume(!(rd_release && !f_held));
+        assume(!(desc_next && !(desc_valid && !desc_ready)));
     end
 
     // the beat taken one cycle ago, as seen by the framing in this cycle: taken outside a frame
@@ -174,7 +168,7 @@ module f_lirs_stream #(
                     assert(desc_width <= MAX_W && desc_height <= MAX_H);
                     assert(f_area == f_cnt[f_desc[0]]);
 `ifdef F_MOMENTS
-                    assert(m00 == f_part[f_desc[0]]);
+                    if (!f_shifted) assert(m00 == f_part[f_desc[0]] && limb[15:XW+YW+1] == 0);
 `endif
                 end
             end
@@ -185,6 +179,10 @@ module f_lirs_stream #(
     end
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready))
         assert(desc_valid && $stable(desc));
+`ifdef F_MOMENTS
+    always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready && !desc_next))
+        assert($stable(limb));
+`endif
 
     // reachability: each stream fault in a descriptor, a stalled SOF, back-to-back 1x1 frames,
     // a descriptor after a reset in the middle of a frame

@@ -29,7 +29,7 @@ module f_post_frame #(
 `include "lirs_widths.vh"
     localparam [5:0] LAST = `LIRS_RECORD_WORDS - 1;
 
-    wire          desc_ready, rd_release, tvalid, tlast, busy;
+    wire          desc_ready, desc_next, rd_release, tvalid, tlast, busy;
     wire [31:0]   tdata;
     wire [RW-1:0] rd_addr;
 
@@ -37,9 +37,7 @@ module f_post_frame #(
     post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) dut (
         .clk(clk), .rst(rst), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_frame_id(desc_frame_id),
         .desc_flags(desc_flags), .desc_width(16'd0), .desc_height(16'd0), .desc_n_runs(desc_n_runs),
-        .desc_m00({NW{1'b0}}), .desc_m10({MW10{1'b0}}), .desc_m01({MW01{1'b0}}), .desc_m20({MW20{1'b0}}),
-        .desc_m11({MW11{1'b0}}), .desc_m02({MW02{1'b0}}), .desc_m30({MW30{1'b0}}), .desc_m21({MW21{1'b0}}),
-        .desc_m12({MW12{1'b0}}), .desc_m03({MW03{1'b0}}), .desc_xmin({XW{1'b0}}), .desc_xmax({XW{1'b0}}),
+        .desc_next(desc_next), .desc_limb(16'd0), .desc_xmin({XW{1'b0}}), .desc_xmax({XW{1'b0}}),
         .desc_ymin({YW{1'b0}}), .desc_ymax({YW{1'b0}}), .cfg_addr(), .cfg_data(16'd0),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(tdata), .m_axis_rec_tvalid(tvalid), .m_axis_rec_tready(tready),
@@ -72,6 +70,7 @@ module f_post_frame #(
     wire [3:0] f_open = f_acc - f_recs;       // descriptors without a complete record
     always @(*) if (f_past && !rst) begin
         assert(!desc_ready || desc_valid);
+        assert(!desc_next || (desc_valid && !desc_ready));    // moments shift while offered, not taken
         assert(!(desc_ready && f_held));
         assert(!(rd_release && !f_held));
         assert(f_open <= 4'd3);

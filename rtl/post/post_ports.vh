@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit.
 // The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the
-// ports, and the register-file variables table_walk works on.
+// ports, and the register-file variables take_frame loads and table_walk works on.
 /* verilator lint_off UNUSEDPARAM */
 localparam PIN_DESC_FRAME_ID = 0, PIN_DESC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_FLAGS = 1, PIN_DESC_FLAGS_LIMBS = 1;  // 16 bits
@@ -13,16 +13,6 @@ localparam PIN_DESC_XMAX = 6, PIN_DESC_XMAX_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_YMIN = 7, PIN_DESC_YMIN_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_YMAX = 8, PIN_DESC_YMAX_LIMBS = 1;  // 12 bits
 localparam PIN_DESC_N_LINES = 9, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
-localparam PIN_DESC_M00 = 10, PIN_DESC_M00_LIMBS = 2;  // 25 bits
-localparam PIN_DESC_M10 = 12, PIN_DESC_M10_LIMBS = 3;  // 37 bits
-localparam PIN_DESC_M01 = 15, PIN_DESC_M01_LIMBS = 3;  // 37 bits
-localparam PIN_DESC_M20 = 18, PIN_DESC_M20_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M11 = 22, PIN_DESC_M11_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M02 = 26, PIN_DESC_M02_LIMBS = 4;  // 49 bits
-localparam PIN_DESC_M30 = 30, PIN_DESC_M30_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M21 = 34, PIN_DESC_M21_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M12 = 38, PIN_DESC_M12_LIMBS = 4;  // 61 bits
-localparam PIN_DESC_M03 = 42, PIN_DESC_M03_LIMBS = 4;  // 61 bits
 localparam PIN_DESC_ALPHA = 70, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
 localparam PIN_DESC_ITER_LIMIT = 72, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
 localparam PIN_DESC_EQ_THR = 74, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
@@ -59,8 +49,18 @@ localparam POUT_REC_C21 = 60, POUT_REC_C21_LIMBS = 2;  // 24 bits
 localparam POUT_REC_OVERLAP = 62, POUT_REC_OVERLAP_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_SMALL = 64, POUT_REC_AREA_SMALL_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_LARGE = 66, POUT_REC_AREA_LARGE_LIMBS = 2;  // 32 bits
-localparam PIN_DESC_LIMBS = 46, PIN_PAGE_BASE = 64;
+localparam PIN_DESC_LIMBS = 10, PIN_PAGE_BASE = 64;
 localparam POUT_REC_HALVES = 68;
+localparam V_N = 80, V_N_LIMBS = 2;
+localparam V_M10 = 82, V_M10_LIMBS = 3;
+localparam V_M01 = 85, V_M01_LIMBS = 3;
+localparam V_M20 = 88, V_M20_LIMBS = 4;
+localparam V_M11 = 92, V_M11_LIMBS = 4;
+localparam V_M02 = 96, V_M02_LIMBS = 4;
+localparam V_M30 = 100, V_M30_LIMBS = 4;
+localparam V_M21 = 104, V_M21_LIMBS = 4;
+localparam V_M12 = 108, V_M12_LIMBS = 4;
+localparam V_M03 = 112, V_M03_LIMBS = 4;
 localparam V_WALK_Q = 164, V_WALK_Q_LIMBS = 3;
 localparam V_WALK_R = 167, V_WALK_R_LIMBS = 3;
 localparam V_WALK_D = 170, V_WALK_D_LIMBS = 3;

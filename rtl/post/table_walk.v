@@ -35,7 +35,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
     output reg  [9:0]         rf_ra, rf_rb;        // register file: data two cycles after the address
     input  wire [15:0]        rf_da, rf_db;
     output reg                rf_we;
-    output reg  [9:0]         rf_wa;
+    output reg  [9:0]         rf_wa;               // (address and data zero while no limb is out)
     output reg  [15:0]        rf_wd;
 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_check ();
@@ -157,8 +157,8 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
         l_wa[1] <= l_wa[0];
         l_wa[2] <= l_wa[1];
         l_wa[3] <= l_wa[2];
-        rf_wa   <= l_wa[3];
-        rf_wd   <= sum[15:0];
+        rf_wa   <= l_v[3] ? l_wa[3] : 10'd0;           // zero between limbs: post_frame ORs the ports
+        rf_wd   <= l_v[3] ? sum[15:0] : 16'd0;
     end
 
     // ---------------------------------------------------------------- the pass

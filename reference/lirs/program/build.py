@@ -57,8 +57,11 @@ def prog_vh(prog):
 
 
 def ports_vh(prog):
+    take = [prog.symbols[name] for name in ports.TAKE_VARS]
+    if any(b.addr != a.addr + a.limbs for a, b in zip(take, take[1:])):
+        raise SystemExit(f"the variables {', '.join(ports.TAKE_VARS)} (take_frame's) must be declared in this order")
     lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {HEADER}", "// The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the",
-             "// ports, and the register-file variables table_walk works on.", "/* verilator lint_off UNUSEDPARAM */"]
+             "// ports, and the register-file variables take_frame loads and table_walk works on.", "/* verilator lint_off UNUSEDPARAM */"]
     for title, spaces in (("IN", ports.INPUTS), ("OUT", ports.OUTPUTS)):
         for space, fields in spaces.items():
             for name, (addr, limbs, width, _) in fields.items():
@@ -67,7 +70,7 @@ def ports_vh(prog):
     lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS}, PIN_PAGE_BASE = {ports.PAGE_BASE};",
               f"localparam POUT_REC_HALVES = {ports.REC_HALVES};"]
     lines += [f"localparam V_{name.upper()} = {prog.symbols[name].addr}, V_{name.upper()}_LIMBS = "
-              f"{prog.symbols[name].limbs};" for name in ports.WALK_VARS]
+              f"{prog.symbols[name].limbs};" for name in ports.TAKE_VARS + ports.WALK_VARS]
     lines += ["/* verilator lint_on UNUSEDPARAM */", ""]
     return "\n".join(lines)
 

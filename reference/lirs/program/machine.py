@@ -92,7 +92,7 @@ class Machine:
     def reset(self):
         self.trace = None                    # a list: every register-file write (pc, address, limb)
         self.step_hook = None                # called with the event before each table_walk pass
-        self.desc, self.table = {}, ((), (), ())
+        self.desc, self.moments, self.table = {}, {}, ((), (), ())
         self.regs = list(self.prog.regs_init)
         self.pc, self.n_flag, self.z_flag, self.idx, self.stack = 0, 0, 0, 0, []
         self.steps = 0
@@ -127,6 +127,7 @@ class Machine:
     def run_frame(self, fd, params):
         """Run the program on one closed frame (lirs.fixed.stream.FrameData); the record's words."""
         self.desc = self.descriptor(fd, params)
+        self.moments = fd.moments()
         self.table = fd.table(params.MAX_RUNS)
         return self.run()
 
@@ -163,6 +164,12 @@ class Machine:
             for i, v in enumerate(to_limbs(vals[name], n)):
                 limbs[addr + i] = v
         return limbs
+
+    def take(self):
+        """take_frame: the descriptor's moments into their variables (those the program declares)."""
+        for var, name in zip(ports.TAKE_VARS, ports.MOMENTS):
+            if var in self.prog.symbols:
+                self.set_variable(var, self.moments.get(name, 0))
 
     def port_in(self, addr):
         if not self.held:                    # post_frame reads the stream's descriptor, held until freed
@@ -222,6 +229,8 @@ class Machine:
             self.events.append(ev)
             if ev in ("take_frame", "free_descriptor"):
                 self.held = ev == "take_frame"
+            if ev == "take_frame":
+                self.take()
             if ev in ("walk_overlap", "walk_split"):
                 if self.step_hook:
                     self.step_hook(ev)

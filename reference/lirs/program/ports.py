@@ -3,7 +3,9 @@
 
 Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over, from DESC_BASE,
 and the registers latched at the frame's SOF, which post_frame reads from the frame's page in lirs_regs
-(PAGE_BASE + 2 x the register's word address + the half). Output ports: the record buffer (rec.*, one
+(PAGE_BASE + 2 x the register's word address + the half). The descriptor's moments are no ports:
+take_frame writes them into the listing's variables TAKE_VARS, limb by limb as moment_acc shifts them
+out. Output ports: the record buffer (rec.*, one
 address per 16-bit half-word of the record, SPEC 6.2). Every field has the width it has at the largest
 parameter set; smaller cores pad with zeros. table_walk reads and writes its
 variables in the register file itself (WALK_VARS). rtl/post/post_ports.vh is generated from these tables
@@ -19,9 +21,10 @@ P = Params(**LARGEST)
 DESC = [
     ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_runs", P.RW, 0),
     ("xmin", P.XW, 0), ("xmax", P.XW, 0), ("ymin", P.YW, 0), ("ymax", P.YW, 0), ("n_lines", 4, 0),
-    *[(f"m{p}{q}", P.MW(p, q), 0) for p, q in ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2), (3, 0), (2, 1),
-                                               (1, 2), (0, 3))],
 ]
+# the descriptor's moments in moment_acc's order, and the variables take_frame loads them into
+MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
+TAKE_VARS = ("N", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
 # the listing's variables table_walk uses, in the register file (post_frame_prog.vh gives their addresses)
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
@@ -66,7 +69,8 @@ def page_space():
 
 
 INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}}
-assert sum(limbs(w) for _, w, _ in DESC) <= PAGE_BASE and PAGE_BASE % 32 == 0   # post_frame decodes bits 9:5
+# post_frame decodes 16 descriptor limbs and the page at bits 9:5
+assert sum(limbs(w) for _, w, _ in DESC) <= 16 and PAGE_BASE % 32 == 0
 OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
 REC_HALVES = 2 * RECORD_WORDS

@@ -13,7 +13,8 @@ from lirs.fixed.params import Params
 from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import __main__ as program_main
-from lirs.program.build import program, step_bound
+from lirs.program import ports
+from lirs.program.build import ports_vh, program, step_bound
 from lirs.program.compiler import CompileError, Compiler
 from lirs.program.machine import Machine, MachineError
 from lirs.program.randprog import random_listing
@@ -92,6 +93,21 @@ def test_machine_checks_declared_widths():
     m = Machine(compile_text("def main():\n    take_frame()\n    x: u(4) = 15\n    x = x + 1\n    send_record()\n"))
     with pytest.raises(MachineError, match="main.x = 16 outside its declared width"):
         m.run()
+
+
+def test_take_frame_loads_the_moments():
+    """take_frame writes the descriptor's moments into the variables ports.TAKE_VARS (post_frame copies
+    them limb by limb to consecutive addresses): the port map refuses them declared in another order."""
+    def listing(names):
+        return "".join(f"{v}: u(40)\n" for v in names) + "def main():\n    take_frame()\n    send_record()\n"
+    m = Machine(compile_text(listing(ports.TAKE_VARS)))
+    m.moments = {name: 1000 + 7 * i for i, name in enumerate(ports.MOMENTS)}
+    m.run()
+    assert [m.variable(v) for v in ports.TAKE_VARS] == [1000 + 7 * i for i in range(len(ports.MOMENTS))]
+    swapped = list(ports.TAKE_VARS)
+    swapped[1], swapped[2] = swapped[2], swapped[1]
+    with pytest.raises(SystemExit, match="take_frame"):
+        ports_vh(compile_text(listing(swapped)))
 
 
 def test_machine_reads_the_descriptor_only_while_held():

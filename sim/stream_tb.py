@@ -18,7 +18,7 @@ from lirs.fixed.cases import random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
-from lirs.program.ports import MOMENTS, PAGED
+from lirs.program.ports import MOMENTS, PAGED, limbs
 
 POST_REGS = PAGED                                   # lirs_regs pages them
 STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs
@@ -34,7 +34,7 @@ def params():
 
 def moment_limbs(p):
     """(moment, limbs) in the order moment_acc shifts its snapshot out: ceil(MW / 16) limbs each."""
-    return [(m, -(-p.MW(int(m[1]), int(m[2])) // 16)) for m in MOMENTS]
+    return [(m, limbs(p.MW(int(m[1]), int(m[2])))) for m in MOMENTS]
 
 
 def moments_vector(fields, p):

@@ -126,8 +126,9 @@ class Machine:
     # ------------------------------------------------------------------ one frame
     def run_frame(self, fd, params):
         """Run the program on one closed frame (lirs.fixed.stream.FrameData); the record's words."""
-        self.desc = self.descriptor(fd, params)
-        self.moments = fd.moments()
+        vals = descriptor_fields(fd, params)
+        self.desc = self.descriptor(vals)
+        self.moments = {name: vals[name] for name in ports.MOMENTS}
         self.table = fd.table(params.MAX_RUNS)
         return self.run()
 
@@ -156,9 +157,8 @@ class Machine:
         return to_int(self.regs[loc.addr:loc.addr + loc.limbs], loc.ty.signed)
 
     @staticmethod
-    def descriptor(fd, params):
-        """The input-port limbs of a frame's descriptor."""
-        vals = descriptor_fields(fd, params)
+    def descriptor(vals):
+        """The input-port limbs of a frame's descriptor fields (descriptor_fields)."""
         limbs = {}
         for name, (addr, n, _, _) in ports.INPUTS["desc"].items():
             for i, v in enumerate(to_limbs(vals[name], n)):

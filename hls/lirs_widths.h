@@ -8,6 +8,7 @@ static_assert(16 <= MAX_W && MAX_W <= 4096, "MAX_W must lie in 16..4096");
 static_assert(16 <= MAX_H && MAX_H <= 4096, "MAX_H must lie in 16..4096");
 static_assert(2 <= MAX_RUNS && MAX_RUNS <= 65535, "MAX_RUNS must lie in 2..65535");
 static_assert(1 <= N_LINES && N_LINES <= 8, "N_LINES must lie in 1..8");
+static_assert(1 <= MAX_PARTS && MAX_PARTS <= 255, "MAX_PARTS must lie in 1..255");
 
 // contract constants (SPEC section 1)
 constexpr int ANGLE_W = 24;

@@ -8,7 +8,8 @@ module lirs_check_params #(
     parameter MAX_W = 4096,
     parameter MAX_H = 4096,
     parameter MAX_RUNS = 65535,
-    parameter N_LINES = 8
+    parameter N_LINES = 8,
+    parameter MAX_PARTS = 255
 ) ();
     generate
         if (MAX_W < 16 || MAX_W > 4096) begin : g_bad_max_w
@@ -32,6 +33,12 @@ module lirs_check_params #(
         if (N_LINES < 1 || N_LINES > 8) begin : g_bad_n_lines
 `ifndef __ICARUS__
             $error("%m: N_LINES = %0d lies outside 1..8", N_LINES);
+`endif
+            lirs_invalid_parameter u_stop ();
+        end
+        if (MAX_PARTS < 1 || MAX_PARTS > 255) begin : g_bad_max_parts
+`ifndef __ICARUS__
+            $error("%m: MAX_PARTS = %0d lies outside 1..255", MAX_PARTS);
 `endif
             lirs_invalid_parameter u_stop ();
         end

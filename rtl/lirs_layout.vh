@@ -3,20 +3,21 @@
 `ifndef LIRS_LAYOUT_VH
 `define LIRS_LAYOUT_VH
 
-`define LIRS_LAYOUT_VERSION 1
-`define LIRS_RECORD_WORDS 34
+`define LIRS_LAYOUT_VERSION 2
+`define LIRS_RECORD_WORDS 36
 
-`define LIRS_FLAG_EMPTY 0  // no part pixel in the frame; every derived field is 0
+`define LIRS_FLAG_EMPTY 0  // no stored part pixel (a frame that keeps no part sends one record so flagged); every derived field is 0
 `define LIRS_FLAG_TOO_SMALL 1  // part area below MIN_AREA
 `define LIRS_FLAG_BORDER 2  // bounding box touches the frame edge
 `define LIRS_FLAG_CENTROSYMMETRIC 3  // 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
 `define LIRS_FLAG_ISOTROPIC 4  // inertia isotropic within ISO_THR: the axis is ill-conditioned
 `define LIRS_FLAG_NO_SPLIT 5  // no candidate line gave sides differing by more than EQ_THR: direction is the axis only
-`define LIRS_FLAG_TABLE_FULL 6  // line table overflowed: overlap and split not evaluated, direction is the axis only
+`define LIRS_FLAG_TABLE_FULL 6  // runs of the part did not fit the line table: its moments cover the stored runs, overlap and split not evaluated, direction is the axis only
 `define LIRS_FLAG_BAD_LINE 7  // a line shorter or longer than the first line of the frame
 `define LIRS_FLAG_NO_SOF 8  // beats outside any frame were dropped since the previous record
 `define LIRS_FLAG_OVERSIZE 9  // frame wider than MAX_W or taller than MAX_H: the excess was dropped
 `define LIRS_FLAG_TRUNCATED 10  // start of frame arrived before FRAME_H lines were complete
+`define LIRS_FLAG_PARTS_FULL 11  // the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
 
 `define LIRS_REG_CTRL 8'h00  // rw: bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
 `define LIRS_REG_CTRL_RESET 32'h0
@@ -48,6 +49,9 @@
 `define LIRS_REG_REF_ANGLE 8'h24  // rw: direction of the reference pose, binary angle
 `define LIRS_REG_REF_ANGLE_RESET 32'h0
 `define LIRS_REG_REF_ANGLE_WIDTH 24
+`define LIRS_REG_MIN_BLOB 8'h28  // rw: parts of fewer pixels are specks: dropped and counted
+`define LIRS_REG_MIN_BLOB_RESET 32'h10
+`define LIRS_REG_MIN_BLOB_WIDTH 16
 `define LIRS_REG_ID 8'h40  // ro: reads 'LIRS'
 `define LIRS_REG_ID_RESET 32'h4C495253
 `define LIRS_REG_ID_WIDTH 32
@@ -63,6 +67,9 @@
 `define LIRS_REG_STATUS 8'h50  // ro: bit 0 a frame is streaming, bit 1 the post-frame engine is busy
 `define LIRS_REG_STATUS_RESET 32'h0
 `define LIRS_REG_STATUS_WIDTH 2
+`define LIRS_REG_CAPACITY 8'h54  // ro: [7:0] MAX_PARTS, [31:16] MAX_RUNS
+`define LIRS_REG_CAPACITY_RESET 32'h0
+`define LIRS_REG_CAPACITY_WIDTH 32
 
 `define LIRS_FIELD_FLAGS_WORD 0
 `define LIRS_FIELD_FLAGS_LSB 0
@@ -79,6 +86,9 @@
 `define LIRS_FIELD_N_USED_WORD 2
 `define LIRS_FIELD_N_USED_LSB 0
 `define LIRS_FIELD_N_USED_WIDTH 8
+`define LIRS_FIELD_PART_WORD 2
+`define LIRS_FIELD_PART_LSB 8
+`define LIRS_FIELD_PART_WIDTH 8
 `define LIRS_FIELD_N_RUNS_WORD 2
 `define LIRS_FIELD_N_RUNS_LSB 16
 `define LIRS_FIELD_N_RUNS_WIDTH 16
@@ -151,5 +161,14 @@
 `define LIRS_FIELD_AREA_LARGE_WORD 33
 `define LIRS_FIELD_AREA_LARGE_LSB 0
 `define LIRS_FIELD_AREA_LARGE_WIDTH 32
+`define LIRS_FIELD_PARTS_WORD 34
+`define LIRS_FIELD_PARTS_LSB 0
+`define LIRS_FIELD_PARTS_WIDTH 8
+`define LIRS_FIELD_SPECKS_WORD 34
+`define LIRS_FIELD_SPECKS_LSB 16
+`define LIRS_FIELD_SPECKS_WIDTH 16
+`define LIRS_FIELD_PARTS_DROPPED_WORD 35
+`define LIRS_FIELD_PARTS_DROPPED_LSB 0
+`define LIRS_FIELD_PARTS_DROPPED_WIDTH 16
 
 `endif

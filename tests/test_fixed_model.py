@@ -18,6 +18,8 @@ from lirs.fixed.post import unpack
 from lirs.fixed.stream import binarize, default_regs
 from lirs.fixed.vectors import read_case, write_case
 
+from components import expected_parts, moments_of
+
 FIXED = Path(__file__).resolve().parents[1] / "reference" / "lirs" / "fixed"
 
 
@@ -50,12 +52,23 @@ def random_cases(seed, count, max_size=96):
 MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
 
 
-def test_accumulators_equal_opencv_moments():
+def part_records(image, regs, mask, per_row=False):
+    """(record, the part's mask) of every kept part: the model's records beside OpenCV's components."""
+    results = run(frame_events(image, regs), per_row=per_row)
+    want = expected_parts(mask, regs["MIN_BLOB"])
+    assert len(results) == max(len(want.kept), 1)
+    return list(zip(results, want.kept))
+
+
+def test_part_moments_equal_opencv_moments():
+    checked = 0
     for mask, image, regs in random_cases(1, 200):
-        r = run(frame_events(image, regs))[0]
-        m = cv2.moments(mask.astype(np.uint8), binaryImage=True)
-        for k in MOMENTS:
-            assert r.fields[k] == m[k], k
+        for r, part in part_records(image, regs, mask):
+            m = cv2.moments(part.astype(np.uint8), binaryImage=True)
+            for k in MOMENTS:
+                assert r.fields[k] == m[k], k
+            checked += 1
+    assert checked > 200
 
 
 def test_binarize_reproduces_the_mask():
@@ -67,56 +80,62 @@ def test_split_closed_form_equals_per_pixel_sign_count():
     """Thousands of random parts and lines: the per-run closed form equals sign(F) evaluated per pixel."""
     checked = 0
     for mask, image, regs in random_cases(3, 1500):
-        r = run(frame_events(image, regs))[0]
-        if "lines" not in r.inter:
-            continue
-        n, m10, m01 = r.fields["m00"], r.fields["m10"], r.fields["m01"]
-        ys, xs = np.nonzero(mask)
-        for line, split in zip(r.inter["lines"], r.inter["splits"]):
-            f = [line["S"] * (m10 - n * int(x)) + line["C"] * (m01 - n * int(y)) for x, y in zip(xs, ys)]
-            f = np.array([(v > 0) - (v < 0) for v in f])
-            for side, sign in (("P", 1), ("Q", -1)):
-                sel = f == sign
-                assert split["N" + side] == int(sel.sum())
-                assert split["X" + side] == int(xs[sel].sum())
-                assert split["Y" + side] == int(ys[sel].sum())
-            checked += 1
+        for r, part in part_records(image, regs, mask):
+            if "lines" in r.inter:
+                checked += check_split(r, part)
     assert checked > 2000
 
 
+def check_split(r, part):
+    n, m10, m01 = r.fields["m00"], r.fields["m10"], r.fields["m01"]
+    ys, xs = np.nonzero(part)
+    for line, split in zip(r.inter["lines"], r.inter["splits"]):
+        f = [line["S"] * (m10 - n * int(x)) + line["C"] * (m01 - n * int(y)) for x, y in zip(xs, ys)]
+        f = np.array([(v > 0) - (v < 0) for v in f])
+        for side, sign in (("P", 1), ("Q", -1)):
+            sel = f == sign
+            assert split["N" + side] == int(sel.sum())
+            assert split["X" + side] == int(xs[sel].sum())
+            assert split["Y" + side] == int(ys[sel].sum())
+    return len(r.inter["lines"])
+
+
 def test_overlap_equals_per_pixel_mirror_count():
+    """The mirror count of SPEC 4.5 over the part's own pixels: another part's pixels do not count."""
+    checked = 0
     for mask, image, regs in random_cases(4, 300):
-        r = run(frame_events(image, regs))[0]
-        if "centroid" not in r.inter:
-            continue
-        cx2, cy2 = r.inter["centroid"]["cx2"], r.inter["centroid"]["cy2"]
-        ys, xs = np.nonzero(mask)
-        mx, my = cx2 - xs, cy2 - ys
-        inside = (mx >= 0) & (my >= 0) & (mx < mask.shape[1]) & (my < mask.shape[0])
-        expect = int(mask[my[inside], mx[inside]].sum())
-        assert r.fields["overlap"] == expect
+        for r, part in part_records(image, regs, mask):
+            if "centroid" not in r.inter:
+                continue
+            cx2, cy2 = r.inter["centroid"]["cx2"], r.inter["centroid"]["cy2"]
+            ys, xs = np.nonzero(part)
+            mx, my = cx2 - xs, cy2 - ys
+            inside = (mx >= 0) & (my >= 0) & (mx < mask.shape[1]) & (my < mask.shape[0])
+            assert r.fields["overlap"] == int(part[my[inside], mx[inside]].sum())
+            checked += 1
+    assert checked > 250
 
 
 def test_per_row_split_sums_equal_per_pixel_row_counts():
     """The per-line split sums (the hardware's intermediate values) row by row against sign(F) per pixel."""
     checked = 0
     for mask, image, regs in random_cases(5, 40):
-        r = run(frame_events(image, regs), per_row=True)[0]
-        if "lines" not in r.inter:
-            continue
-        n, m10, m01 = r.fields["m00"], r.fields["m10"], r.fields["m01"]
-        ys, xs = np.nonzero(mask)
-        for line, rows in zip(r.inter["lines"], r.inter["split_rows"]):
-            f = np.array([line["S"] * (m10 - n * int(x)) + line["C"] * (m01 - n * int(y)) for x, y in zip(xs, ys)])
-            for side, sel in (("P", f > 0), ("Q", f < 0)):
-                want = np.zeros(mask.shape[0], np.int64)
-                np.add.at(want, ys[sel], 1)
-                assert np.array_equal(rows["N" + side], want)
-                want[:] = 0
-                np.add.at(want, ys[sel], xs[sel])
-                assert np.array_equal(rows["X" + side], want)
-                assert np.array_equal(rows["Y" + side], np.arange(mask.shape[0]) * rows["N" + side])
-            checked += 1
+        for r, part in part_records(image, regs, mask, per_row=True):
+            if "lines" not in r.inter:
+                continue
+            n, m10, m01 = r.fields["m00"], r.fields["m10"], r.fields["m01"]
+            ys, xs = np.nonzero(part)
+            for line, rows in zip(r.inter["lines"], r.inter["split_rows"]):
+                f = np.array([line["S"] * (m10 - n * int(x)) + line["C"] * (m01 - n * int(y)) for x, y in zip(xs, ys)])
+                for side, sel in (("P", f > 0), ("Q", f < 0)):
+                    want = np.zeros(mask.shape[0], np.int64)
+                    np.add.at(want, ys[sel], 1)
+                    assert np.array_equal(rows["N" + side], want)
+                    want[:] = 0
+                    np.add.at(want, ys[sel], xs[sel])
+                    assert np.array_equal(rows["X" + side], want)
+                    assert np.array_equal(rows["Y" + side], np.arange(mask.shape[0]) * rows["N" + side])
+                checked += 1
     assert checked > 40
 
 
@@ -145,12 +164,12 @@ EXPECTED_FAULT_FLAGS = {
     "missing_sof": [{"no_sof"}, {"no_sof"}],
     "oversize_width": [{"oversize", "border"}, set()],
     "oversize_height": [{"oversize", "border"}, set()],
-    "table_full": [{"table_full"}, set()],
+    "table_full": [{"table_full", "border"}] * 16 + [set()],      # 16 stripes, each cut by the table
     "empty": [{"empty", "too_small"}, set()],
     "reset_mid_frame": [{"no_sof"}],
-    "tiny_frames": [{"empty"}, {"too_small", "border"}, {"too_small", "border"}, set()],
+    "tiny_frames": [{"empty", "too_small"}] * 3 + [set()],       # a lone pixel is a speck
 }
-STREAM_FLAGS = {"bad_line", "truncated", "no_sof", "oversize", "table_full", "empty"}
+STREAM_FLAGS = {"bad_line", "truncated", "no_sof", "oversize", "table_full", "empty", "parts_full"}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED_FAULT_FLAGS))
@@ -174,14 +193,37 @@ def test_oversize_keeps_the_accepted_part():
     assert "oversize" in flag_names(r.fields["flags"])
 
 
-def test_table_full_keeps_exact_moments():
-    p = Params(MAX_RUNS=8)
-    img = np.zeros((6, 12), np.uint8)
-    img[:, ::3] = 255
-    r = run(frame_events(img), p)[0]
-    assert r.fields["n_runs"] == 8 and r.fields["m00"] == 24
-    assert r.fields["m10"] == 6 * (0 + 3 + 6 + 9)
-    assert r.fields["direction"] == r.fields["axis"] and r.fields["overlap"] == 0
+def first_runs(mask, max_runs):
+    """The pixels of the first max_runs runs of a mask in raster order."""
+    out, k = np.zeros_like(mask), 0
+    for y, row in enumerate(mask):
+        edges = np.flatnonzero(np.diff(np.r_[0, row.astype(np.int8), 0]))
+        for xa, xe in zip(edges[0::2], edges[1::2]):
+            if k < max_runs:
+                out[y, xa:xe] = True
+            k += 1
+    return out
+
+
+def test_table_full_cuts_only_the_parts_beyond_the_table():
+    """A part whose runs all fit is measured in full; one with runs beyond MAX_RUNS is table_full, with
+    the moments of its stored runs, the bounding box of all its pixels and the axis as its direction."""
+    p = Params(MAX_RUNS=40)
+    img = np.zeros((40, 30), np.uint8)
+    img[2:12, 2:5] = img[9:12, 2:10] = 255          # part 0, an L: 10 runs, all stored
+    img[14, 3:27] = 255                              # part 1: 1 + 23 x 2 runs, 30 stored
+    img[15:38, 3:11] = img[15:38, 15:27] = 255
+    mask = img > 0
+    recs = [r.fields for r in run(frame_events(img, {"MIN_AREA": 0}), p)]
+    assert [(f["part"], f["parts"]) for f in recs] == [(0, 2), (1, 2)]
+    a, b = recs
+    assert flag_names(a["flags"]) == set() and a["n_runs"] == 10 and a["m00"] == 45 and a["n_used"] >= 1
+    stored = first_runs(mask, 40)
+    stored[:13] = False
+    assert flag_names(b["flags"]) == {"table_full"} and b["n_runs"] == 30
+    assert {k: b[k] for k in MOMENTS} == moments_of(stored)
+    assert (b["xmin"], b["xmax"], b["ymin"], b["ymax"]) == (3, 26, 14, 37)
+    assert b["direction"] == b["axis"] and b["overlap"] == 0 and b["n_used"] == 0
 
 
 def test_extreme_frames_stay_within_widths():
@@ -195,10 +237,13 @@ def test_extreme_frames_stay_within_widths():
         corner[-1, -1] = corner[0, 0] = 255
         corner[: h // 8, : w // 8] = 255
         for img in (np.full((h, w), 255, np.uint8), skew, corner, skew[::-1, ::-1].copy()):
-            r = run(frame_events(img), p)[0]
-            ys, xs = (v.astype(np.int64) for v in np.nonzero(img > 127))     # < 2^55 at 2048 x 2048
-            for k in MOMENTS:
-                assert r.fields[k] == int((xs ** int(k[1]) * ys ** int(k[2])).sum()), k
+            recs = run(frame_events(img, {"MIN_BLOB": 1}), p)
+            parts = expected_parts(img > 127, 1).kept
+            assert len(recs) == len(parts)
+            for r, part in zip(recs, parts):
+                ys, xs = (v.astype(np.int64) for v in np.nonzero(part))     # < 2^55 at 2048 x 2048
+                for k in MOMENTS:
+                    assert r.fields[k] == int((xs ** int(k[1]) * ys ** int(k[2])).sum()), k
         # the full frame reaches every moment width but the bits SPEC 2 drops (1/(p+1) (q+1) and the sign)
         full = run(frame_events(np.full((h, w), 255, np.uint8)), p)[0].fields
         for k in MOMENTS:

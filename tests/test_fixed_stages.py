@@ -14,6 +14,7 @@ from lirs.fixed import cordic, params, post
 from lirs.fixed.core import Core, frame_beats
 from lirs.fixed.layout import FLAGS, REGS
 from lirs.fixed.params import ATAN_Z, Params, bitlen, check_width, clog2
+from lirs.fixed.parts import part_label
 from lirs.fixed.stream import FrameCtrl, binarize, default_regs, faulhaber, line_runs
 
 P = Params()
@@ -68,6 +69,12 @@ def runs_of(mask):
                 out.append((y, a, x))
             x += 1
     return tuple(np.array(c, dtype=np.int64) for c in zip(*out)) if out else tuple(np.zeros(0, np.int64) for _ in "yab")
+
+
+def area(fd):
+    """Part pixels of a closed frame: the lengths of its runs."""
+    y, a, b = fd.runs
+    return int((b - a + 1).sum())
 
 
 def masks(seed, count, **kw):
@@ -550,15 +557,19 @@ def test_line_runs_and_faulhaber():
         assert all(type(v) is int for v in f)          # no floating point in the fixed path (SPEC)
 
 
-def test_moments_and_row_sums_of_a_frame():
+def test_moments_and_row_sums_of_a_part():
     for mask in masks(15, 6):
         img = np.where(mask, 200, 10).astype(np.uint8)
         ctrl = FrameCtrl(P)
         ctrl.write("FRAME_H", img.shape[0])
         (fd,) = ctrl.feed(*frame_beats(img))
-        xs, ys = pixels(mask)
-        assert fd.moments() == raw_moments(xs, ys)
-        rs = fd.row_sums()
+        (pd,) = part_label(fd, P)                    # the ellipse; its lone pixel is a speck
+        part = mask.copy()
+        n, lab = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+        part = lab == np.argmax(np.bincount(lab[mask]))
+        xs, ys = pixels(part)
+        assert pd.moments() == raw_moments(xs, ys) and pd.specks == n - 2
+        rs = pd.row_sums()
         for p in range(4):
             assert [int(v) for v in rs[p]] == [sum(x ** p for x, y in zip(xs, ys) if y == row) for row in range(48)]
 
@@ -614,7 +625,7 @@ def test_line_counters_saturate_at_16_bits():
     (fd,) = ctrl.feed(data, user, last)
     assert "bad_line" not in fd.flags and "oversize" in fd.flags
     assert (fd.width, fd.height) == (16, 2)
-    assert int(fd.moments()["m00"]) == 32
+    assert area(fd) == 32
 
 
 def test_short_and_cut_lines():
@@ -631,11 +642,11 @@ def test_short_and_cut_lines():
     d, u, l = frame_beats(np.full((4, 6), 255, np.uint8))
     (fd,) = ctrl.feed(d[:15], u[:15], l[:15]) + ctrl.feed(d, u, l)[:1]
     assert {"bad_line", "truncated"} <= fd.flags and (fd.width, fd.height) == (6, 3)
-    assert int(fd.moments()["m00"]) == 15
+    assert area(fd) == 15
     # a frame whose first line is cut: width = the cut length
     ctrl = FrameCtrl(P)
     (fd,) = ctrl.feed(d[:4], u[:4], l[:4]) + ctrl.feed(d, u, l)[:1]
-    assert (fd.width, fd.height, int(fd.moments()["m00"])) == (4, 1, 4)
+    assert (fd.width, fd.height, area(fd)) == (4, 1, 4)
 
 
 def test_oversize_height_keeps_max_h_lines():
@@ -682,7 +693,7 @@ def test_post_frame_record_and_intermediate_values():
     ctrl = FrameCtrl(P)
     ctrl.write("FRAME_H", img.shape[0])
     fds = ctrl.feed(*frame_beats(img)) + ctrl.feed(*frame_beats(img))
-    r = post.post_frame(fds[1], P)
+    r = post.post_frame(part_label(fds[1], P)[0], P)
     assert "split_rows" not in r.inter and r.fields["frame_id"] == 1
     xs, ys = pixels(img >= 128)
     assert r.inter["central"] == post.central_moments(raw_moments(xs, ys), P)
@@ -732,17 +743,25 @@ def test_result_pack_refuses_fields_that_do_not_fit():
             post.result_pack(dict(fields, axis=bad))
 
 
-def test_moments_of_a_large_random_frame_are_exact():
+def test_moments_of_large_random_parts_are_exact():
     # 4096 wide: sums beyond 2^53, which a float accumulation would round
-    mask = np.random.default_rng(22).random((600, 4096)) < 0.7
-    ctrl = FrameCtrl(Params(MAX_W=4096, MAX_H=4096))
+    p = Params(MAX_W=4096, MAX_H=4096, MAX_RUNS=65535, MAX_PARTS=255)
+    mask = np.repeat(np.random.default_rng(22).random((600, 128)) < 0.7, 32, axis=1)
+    ctrl = FrameCtrl(p)
     ctrl.write("FRAME_H", 600)
     (fd,) = ctrl.feed(*frame_beats(mask.astype(np.uint8) * 200))
-    rs = fd.row_sums()
-    assert rs.dtype == np.int64 and rs.shape == (4, 600)
-    ys, xs = (v.astype(np.int64) for v in np.nonzero(mask))        # every per-pixel sum < 2^63
-    want = {f"m{p}{q}": int((xs ** p * ys ** q).sum()) for p in range(4) for q in range(4 - p)}
-    assert fd.moments() == want and want["m30"] > 1 << 54
+    pds = part_label(fd, p)
+    _, lab = cv2.connectedComponents(mask.astype(np.uint8), connectivity=8)
+    parts = [m for m in (lab == k for k in range(1, lab.max() + 1)) if m.sum() >= 16]
+    assert len(pds) == len(parts) and sum(len(pd.runs[0]) for pd in pds) < 65535
+    want = []
+    for part in parts:
+        ys, xs = (v.astype(np.int64) for v in np.nonzero(part))    # every per-pixel sum < 2^63
+        want.append({f"m{p}{q}": int((xs ** p * ys ** q).sum()) for p in range(4) for q in range(4 - p)})
+    got = [pd.moments() for pd in pds]
+    assert sorted(got, key=lambda m: m["m00"]) == sorted(want, key=lambda m: m["m00"])
+    assert max(m["m30"] for m in got) > 1 << 54
+    assert all(pd.row_sums().dtype == np.int64 and pd.row_sums().shape == (4, 600) for pd in pds)
 
 
 def stream(lengths, sof=(0,), frame_h=0, value=255):
@@ -764,7 +783,7 @@ def test_line_lengths_against_the_first_line():
         ctrl.write("FRAME_H", len(lengths))
         (fd,) = ctrl.feed(*stream(lengths))
         # later lines are cut to the first line's length; a line of exactly MAX_W is no oversize
-        assert ("bad_line" in fd.flags) == bad and int(fd.moments()["m00"]) == m00, lengths
+        assert ("bad_line" in fd.flags) == bad and area(fd) == m00, lengths
         assert "oversize" not in fd.flags and fd.width == lengths[0]
 
 
@@ -777,7 +796,7 @@ def test_lines_beyond_max_h_in_separate_chunks():
     for row in range(20):                            # one line per chunk
         fds += ctrl.feed(d[3 * row:3 * row + 3], u[3 * row:3 * row + 3], l[3 * row:3 * row + 3])
     (fd,) = fds
-    assert (fd.height, int(fd.moments()["m00"])) == (16, 48) and "oversize" in fd.flags
+    assert (fd.height, area(fd)) == (16, 48) and "oversize" in fd.flags
 
 
 def test_several_frames_and_idle_beats_in_one_chunk():
@@ -792,7 +811,7 @@ def test_several_frames_and_idle_beats_in_one_chunk():
     ctrl = FrameCtrl(P)
     fds = ctrl.feed(*chunk)
     assert ctrl.dropped == 4
-    assert [(fd.width, fd.height, int(fd.moments()["m00"])) for fd in fds] == [(6, 3, 15), (6, 4, 24), (6, 2, 12)]
+    assert [(fd.width, fd.height, area(fd)) for fd in fds] == [(6, 3, 15), (6, 4, 24), (6, 2, 12)]
     assert [sorted(fd.flags) for fd in fds] == [["bad_line", "no_sof"], [], []]
     # idle beats after a closed frame, in the same chunk
     ctrl = FrameCtrl(P)

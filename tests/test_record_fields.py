@@ -20,7 +20,8 @@ from lirs.fixed.params import Params
 from lirs.fixed.stream import default_regs
 from lirs.scene import Placement, Scene, render
 from lirs.shapes import SHAPE_NAMES
-from test_fixed_model import run
+from components import expected_parts
+from test_fixed_model import first_runs, run
 
 TURN = 1 << 24
 DEG = TURN / 360.0
@@ -31,9 +32,8 @@ C21_TOL = 6e-5       # worst 1.9e-5
 LINE_EPS = 1e-5      # the 20-bit line may sit this far (radians) from theta + n alpha: such pixels are ambiguous
 
 
-def record(img, regs, p):
-    (r,) = run(frame_events(img, regs), p)
-    return r.fields
+def records(img, regs, p):
+    return [r.fields for r in run(frame_events(img, regs), p)]
 
 
 def flags_of(f):
@@ -56,29 +56,43 @@ def screen_deg(dx, dy_image):
     return math.degrees(math.atan2(-dy_image, dx)) % 360.0
 
 
-def expect(mask, regs, p):
-    """The record a correct core must produce for this mask; 'ambiguous' names checks that float cannot decide."""
-    h, w = mask.shape
+def expect_frame(mask, regs, p):
+    """The records a correct core must produce for this frame mask: one per kept part, or the empty one."""
+    want = expected_parts(mask, regs["MIN_BLOB"], p.MAX_PARTS)
+    stored = first_runs(mask, p.MAX_RUNS)
+    out = [expect(part, stored, regs, p) for part in want.kept] or [expect(np.zeros_like(mask), stored, regs, p)]
+    for k, e in enumerate(out):
+        e.update(part=k, parts=len(want.kept), specks=want.specks, parts_dropped=want.dropped)
+        if want.dropped:
+            e["flags"].add("parts_full")
+    return out
+
+
+def expect(part, stored, regs, p):
+    """The record of one part (its mask; stored: the pixels of the line table's runs); 'ambiguous' names
+    checks that float cannot decide."""
+    h, w = part.shape
+    e = {"width": w, "height": h, "flags": set(), "ambiguous": set()}
+    full = bool((part & ~stored).any())
+    mask = part & stored
     ys, xs = np.nonzero(mask)
     xs, ys = xs.astype(object), ys.astype(object)           # Python ints: exact at any size
-    e = {"width": w, "height": h, "flags": set(), "ambiguous": set()}
     m = {f"m{i}{j}": int(sum(xs ** i * ys ** j)) if len(xs) else 0 for i in range(4) for j in range(4 - i)}
     e.update(m)
     n = m["m00"]
-    starts = mask & ~np.pad(mask, ((0, 0), (1, 0)))[:, :-1]
-    runs = int(starts.sum())
-    e["n_runs"] = min(runs, p.MAX_RUNS)
-    full = runs > p.MAX_RUNS
+    e["n_runs"] = int((mask & ~np.pad(mask, ((0, 0), (1, 0)))[:, :-1]).sum())
     if full:
         e["flags"].add("table_full")
     if n < regs["MIN_AREA"]:
         e["flags"].add("too_small")
+    if part.any():
+        ay, ax = np.nonzero(part)
+        e.update(xmin=int(ax.min()), xmax=int(ax.max()), ymin=int(ay.min()), ymax=int(ay.max()))
+        if e["xmin"] == 0 or e["ymin"] == 0 or e["xmax"] == w - 1 or e["ymax"] == h - 1:
+            e["flags"].add("border")
     if n == 0:
         e["flags"].add("empty")
         return e
-    e.update(xmin=int(min(xs)), xmax=int(max(xs)), ymin=int(min(ys)), ymax=int(max(ys)))
-    if e["xmin"] == 0 or e["ymin"] == 0 or e["xmax"] == w - 1 or e["ymax"] == h - 1:
-        e["flags"].add("border")
     fx, fy = Fraction(m["m10"], n), Fraction(m["m01"], n)
     e["xc"], e["yc"] = math.floor(fx * 2 ** 16 + Fraction(1, 2)), math.floor(fy * 2 ** 16 + Fraction(1, 2))
     mu = {(a, b): central(m, fx, fy, a, b) for a, b in ((2, 0), (1, 1), (0, 2), (3, 0), (2, 1), (1, 2), (0, 3))}
@@ -130,7 +144,8 @@ def expect(mask, regs, p):
 
 def check(f, e, regs):
     """Compare a record with its expectation, field by field."""
-    exact = ["width", "height", "n_runs"] + [k for k in e if k.startswith("m") and k[1:].isdigit()]
+    exact = ["width", "height", "n_runs", "part", "parts", "specks", "parts_dropped"]
+    exact += [k for k in e if k.startswith("m") and k[1:].isdigit()]
     exact += [k for k in ("xmin", "xmax", "ymin", "ymax", "xc", "yc", "overlap") if k in e]
     for k in exact:
         assert f[k] == e[k], k
@@ -174,14 +189,17 @@ def test_random_frames(seed, p, size):
     seen = set()
     for mask, img, regs in random_cases(seed, 150, p, size):
         clip = mask[:p.MAX_H, :p.MAX_W]
-        e = expect(clip, regs, p)
-        f = record(img, regs, p)
-        if img.shape != clip.shape:
-            e["flags"].add("oversize")
-        check(f, e, regs)
-        seen |= e["flags"] | {("lirs", e.get("lirs"))}
+        want = expect_frame(clip, regs, p)
+        got = records(img, regs, p)
+        assert len(got) == len(want)
+        for f, e in zip(got, want):
+            if img.shape != clip.shape:
+                e["flags"].add("oversize")
+            check(f, e, regs)
+            seen |= e["flags"] | {("lirs", e.get("lirs"))}
     # the run covered the interesting outcomes, not only one kind of frame
-    assert {("lirs", True), ("lirs", False), "centrosymmetric", "no_split", "border"} <= seen
+    small = {"table_full", "oversize"} if p.MAX_RUNS < 100 else set()
+    assert {("lirs", True), ("lirs", False), "centrosymmetric", "no_split", "border"} | small <= seen
 
 
 SCENE_POSES = [(name, angle, size) for name in SHAPE_NAMES for angle, size in ((31.7, 90), (204.2, 170))]
@@ -195,7 +213,7 @@ def test_scene_library(name, angle, size):
     cx, cy = rng.uniform(0.6, 0.8) * w, rng.uniform(0.55, 0.7) * h
     img, _ = render(Scene(w, h, [Placement(name, cx, cy, angle, size)]))
     regs = dict(default_regs(), FRAME_H=h)
-    f = record(img, regs, Params())
-    e = expect(img >= regs["THRESHOLD"], regs, Params())
+    (f,) = records(img, regs, Params())
+    (e,) = expect_frame(img >= regs["THRESHOLD"], regs, Params())
     check(f, e, regs)
     assert e["xmin"] > size and e["ymin"] > 10

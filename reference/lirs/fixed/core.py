@@ -1,9 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-"""The whole core as one beat-level model: register file, streaming stage and post-frame stage.
+"""The whole core as one beat-level model: register file, streaming stage, part_label and post-frame stage.
 
     core = Core(Params())
     core.write("THRESHOLD", 100)
-    results = core.feed(tdata, tuser, tlast)     # one Result per frame closed by these beats
+    results = core.feed(tdata, tuser, tlast)     # the Results of every frame closed by these beats:
+                                                 # one per kept part, or one `empty` record
 
 `frame_beats` turns an image into the beats of one well-formed frame.
 """
@@ -11,6 +12,7 @@
 import numpy as np
 
 from .params import Params
+from .parts import part_label
 from .post import post_frame
 from .stream import FrameCtrl
 
@@ -39,7 +41,8 @@ class Core:
         return self.ctrl.dropped
 
     def feed(self, data, user, last):
-        out = [post_frame(fd, self.params, self.per_row) for fd in self.ctrl.feed(data, user, last)]
+        out = [post_frame(pd, self.params, self.per_row)
+               for fd in self.ctrl.feed(data, user, last) for pd in part_label(fd, self.params)]
         self.frames += len(out)
         return out
 

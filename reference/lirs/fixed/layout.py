@@ -1,22 +1,23 @@
 # SPDX-License-Identifier: Apache-2.0
 """Generated from reference/lirs/fixed/layout.toml by lirs.fixed.gen_layout; do not edit."""
 
-VERSION = 1
-RECORD_WORDS = 34
+VERSION = 2
+RECORD_WORDS = 36
 
 # flag name -> bit of the record's flags field
 FLAGS = {
-    "empty": 0,  # no part pixel in the frame; every derived field is 0
+    "empty": 0,  # no stored part pixel (a frame that keeps no part sends one record so flagged); every derived field is 0
     "too_small": 1,  # part area below MIN_AREA
     "border": 2,  # bounding box touches the frame edge
     "centrosymmetric": 3,  # 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
     "isotropic": 4,  # inertia isotropic within ISO_THR: the axis is ill-conditioned
     "no_split": 5,  # no candidate line gave sides differing by more than EQ_THR: direction is the axis only
-    "table_full": 6,  # line table overflowed: overlap and split not evaluated, direction is the axis only
+    "table_full": 6,  # runs of the part did not fit the line table: its moments cover the stored runs, overlap and split not evaluated, direction is the axis only
     "bad_line": 7,  # a line shorter or longer than the first line of the frame
     "no_sof": 8,  # beats outside any frame were dropped since the previous record
     "oversize": 9,  # frame wider than MAX_W or taller than MAX_H: the excess was dropped
     "truncated": 10,  # start of frame arrived before FRAME_H lines were complete
+    "parts_full": 11,  # the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
 }
 
 # register name -> (byte offset, access, reset value, width in bits)
@@ -31,11 +32,13 @@ REGS = {
     "ISO_THR": (0x1C, "rw", 0xCCD, 17),  # isotropic when anisotropy * 2^16 <= ISO_THR (see SPEC.md, axis_angle)
     "MIN_AREA": (0x20, "rw", 0x7D0, 32),  # too_small when N < MIN_AREA
     "REF_ANGLE": (0x24, "rw", 0x0, 24),  # direction of the reference pose, binary angle
+    "MIN_BLOB": (0x28, "rw", 0x10, 16),  # parts of fewer pixels are specks: dropped and counted
     "ID": (0x40, "ro", 0x4C495253, 32),  # reads 'LIRS'
     "CONFIG": (0x44, "ro", 0x0, 32),  # [3:0] XW, [7:4] YW, [12:8] RW, [19:16] N_LINES, [31:24] layout version
     "FRAMES": (0x48, "ro", 0x0, 32),  # records emitted since reset
     "DROPPED": (0x4C, "ro", 0x0, 32),  # beats dropped outside any frame since reset
     "STATUS": (0x50, "ro", 0x0, 2),  # bit 0 a frame is streaming, bit 1 the post-frame engine is busy
+    "CAPACITY": (0x54, "ro", 0x0, 32),  # [7:0] MAX_PARTS, [31:16] MAX_RUNS
 }
 
 # record field name -> (word, lsb, width in bits); wide fields span words, LS word first
@@ -45,6 +48,7 @@ FIELDS = {
     "width": (1, 0, 16),
     "height": (1, 16, 16),
     "n_used": (2, 0, 8),
+    "part": (2, 8, 8),
     "n_runs": (2, 16, 16),
     "m00": (3, 0, 64),
     "m10": (5, 0, 64),
@@ -69,4 +73,7 @@ FIELDS = {
     "overlap": (31, 0, 32),
     "area_small": (32, 0, 32),
     "area_large": (33, 0, 32),
+    "parts": (34, 0, 8),
+    "specks": (34, 16, 16),
+    "parts_dropped": (35, 0, 16),
 }

@@ -69,6 +69,7 @@ class Params:
     MAX_H: int = 2048
     MAX_RUNS: int = 4096
     N_LINES: int = 2
+    MAX_PARTS: int = 16
 
     def __post_init__(self):
         # The same checks run at elaboration in rtl/ and as static_asserts in hls/.
@@ -105,7 +106,8 @@ def _widths(max_w, max_h, max_runs):
 
 
 # Parameter ranges (SPEC section 1), checked at elaboration in rtl/ and by static_assert in hls/.
-RANGES = [("MAX_W", 16, 4096), ("MAX_H", 16, 4096), ("MAX_RUNS", 2, 65535), ("N_LINES", 1, 8)]
+RANGES = [("MAX_W", 16, 4096), ("MAX_H", 16, 4096), ("MAX_RUNS", 2, 65535), ("N_LINES", 1, 8),
+          ("MAX_PARTS", 1, 255)]
 # The largest parameter set: the post-frame program is sized for it, so one program serves every set.
 LARGEST = {name: hi for name, _, hi in RANGES}
 

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""The post-frame stage (SPEC.md section 4): from the accumulators and the line table only.
+"""The post-frame stage (SPEC.md section 4): one part at a time, from its runs in the line table.
 
 Stages, in the order the hardware runs them: central_moments, centroid, axis_angle, line_setup,
 table_walk (centrosymmetry overlap and run_split of every candidate line), direction, c21, result_pack.
@@ -19,7 +19,7 @@ TURN = 1 << ANGLE_W
 
 @dataclass
 class Result:
-    """One frame's record (fields and packed words) and every intermediate value, by stage."""
+    """One part's record (fields and packed words) and every intermediate value, by stage."""
     fields: dict
     words: list
     inter: dict
@@ -168,30 +168,32 @@ def unpack(words):
     return {name: (value >> (32 * word + lsb)) & ((1 << width) - 1) for name, (word, lsb, width) in FIELDS.items()}
 
 
-def post_frame(fd, p, per_row=False):
-    """Run the post-frame stage on one closed frame; per_row adds the per-line split sums to inter."""
-    regs, flags = fd.regs, set(fd.flags)
-    m = fd.moments()
+def post_frame(pd, p, per_row=False):
+    """Run the post-frame stage on one part (lirs.fixed.parts.PartData); per_row adds the per-line split
+    sums to inter."""
+    regs, flags = pd.regs, set(pd.flags)
+    m = pd.moments()
     for name, v in m.items():
         check_width(name, v, p.MW(int(name[1]), int(name[2])))
-    y, a, b = fd.runs
     n = m["m00"]
-    full = len(y) > p.MAX_RUNS
-    table = fd.table(p.MAX_RUNS)
+    full = pd.lost
+    table = pd.table()
     f = dict.fromkeys(FIELDS, 0)
     f.update(m)
-    f.update(frame_id=fd.frame_id, width=fd.width, height=fd.height, n_runs=len(table[0]))
-    inter = {"moments": m, "row_sums": fd.row_sums(), "table": table}
+    f.update(frame_id=pd.frame_id, width=pd.width, height=pd.height, n_runs=len(table[0]), part=pd.index,
+             parts=pd.count, specks=pd.specks, parts_dropped=pd.dropped)
+    inter = {"moments": m, "row_sums": pd.row_sums(), "table": table}
     if full:
         flags.add("table_full")
+    if len(pd.runs[0]):
+        f["xmin"], f["xmax"], f["ymin"], f["ymax"] = pd.bbox()
+        if f["xmin"] == 0 or f["ymin"] == 0 or f["xmax"] == pd.width - 1 or f["ymax"] == pd.height - 1:
+            flags.add("border")
     if n < regs["MIN_AREA"]:
         flags.add("too_small")
     if n == 0:
         flags.add("empty")
     else:
-        f.update(xmin=int(a.min()), xmax=int(b.max()), ymin=int(y.min()), ymax=int(y.max()))
-        if f["xmin"] == 0 or f["ymin"] == 0 or f["xmax"] == fd.width - 1 or f["ymax"] == fd.height - 1:
-            flags.add("border")
         cm = central_moments(m, p)
         ce = centroid(m, p)
         ax = axis_angle(cm, regs["ISO_THR"])
@@ -204,7 +206,7 @@ def post_frame(fd, p, per_row=False):
         f["direction"], f["rotation"] = ax["axis"], (ax["axis"] - regs["REF_ANGLE"]) % (TURN >> 1)
         if not full:
             ov = overlap(table, ce["cx2"], ce["cy2"])
-            res = [run_split(table, ln, m, fd.height if per_row else None) for ln in lines]
+            res = [run_split(table, ln, m, pd.height if per_row else None) for ln in lines]
             splits = [r[0] for r in res] if per_row else res
             if per_row:
                 inter["split_rows"] = [r[1] for r in res]

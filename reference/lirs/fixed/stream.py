@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""The streaming stage (SPEC.md section 3): frame_ctrl, binarize, moment_acc and line_table.
+"""The streaming stage (SPEC.md section 3): frame_ctrl, binarize and the runs; parts.py groups them.
 
 `FrameCtrl` consumes AXI4-Stream video beats (tdata, tuser = start of frame, tlast = end of line) in
 chunks of any size, exactly as the hardware sees them, and returns every frame it closes as a
@@ -43,31 +43,13 @@ def faulhaber(n):
 
 @dataclass
 class FrameData:
-    """What the streaming stage hands to the post-frame stage for one frame."""
+    """A closed frame as the streaming stage sees it: its latched registers, flags, geometry and runs."""
     regs: dict
     frame_id: int
     flags: set = field(default_factory=set)
     width: int = 0                   # W_f
     height: int = 0                  # H_f
     runs: tuple = ()                 # (y, first x, last x) arrays of every run of the frame
-
-    def row_sums(self):
-        """moment_acc's per-line sums s_p(y) = sum of x^p over the line's part pixels: int64 (4, height)."""
-        y, a, b = self.runs
-        out = np.zeros((4, self.height), dtype=np.int64)
-        for p, (lo, hi) in enumerate(zip(faulhaber(a - 1), faulhaber(b))):
-            np.add.at(out[p], y, hi - lo)
-        return out
-
-    def moments(self):
-        """moment_acc: raw moments m_pq = sum_y y^q s_p(y), p + q <= 3, as Python ints."""
-        s = self.row_sums()
-        y = np.arange(self.height, dtype=np.int64)
-        return {f"m{p}{q}": int(np.dot(s[p], y ** q)) for p in range(4) for q in range(4 - p)}
-
-    def table(self, max_runs):
-        """line_table: the first max_runs runs (the hardware stops storing when it is full)."""
-        return tuple(r[:max_runs] for r in self.runs)
 
 
 class _Frame:

@@ -5,12 +5,12 @@ A case is two files in one folder:
 
 NAME.beats   binary, 2 bytes per beat: tdata, then flags (bit 0 tuser, bit 1 tlast).
 NAME.vec     text, one directive per line, fields separated by single spaces, '#' starts a comment:
-    lirs-vectors 1
-    params MAX_W MAX_H MAX_RUNS N_LINES
+    lirs-vectors 2
+    params MAX_W MAX_H MAX_RUNS N_LINES MAX_PARTS
     beats FILE COUNT
     write BEAT REG VALUE        register write before beat BEAT (REG by name as in layout.toml, VALUE decimal)
     reset BEAT                  synchronous reset before beat BEAT
-    record I W0 ... W33         expected record I: 34 words, 8 hex digits each
+    record I W0 ... W35         expected record I: 36 words, 8 hex digits each (one per kept part)
     inter I KEY V ...           intermediate values of record I (decimal), for locating a mismatch:
         moments m00 m10 m01 m20 m11 m02 m30 m21 m12 m03
         rowsum Y s0 s1 s2 s3                (lines with part pixels)
@@ -36,7 +36,7 @@ from ..errors import LirsError
 from .core import Core
 from .params import Params
 
-MAGIC = "lirs-vectors 1"
+MAGIC = "lirs-vectors 2"
 
 
 def beats_bytes(data, user, last):
@@ -109,7 +109,7 @@ def write_case(folder, name, events, params=None, expect=True):
                 lines += _inter_lines(i, r.inter)
             beat += len(data)
     (folder / f"{name}.beats").write_bytes(b"".join(chunks))
-    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES}",
+    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES} {params.MAX_PARTS}",
             f"beats {name}.beats {beat}"]
     (folder / f"{name}.vec").write_text("\n".join(head + lines) + "\n")
     return results if expect else None
@@ -131,7 +131,7 @@ def read_case(path):
             if not f or f[0].startswith("#") or f[0] == "inter":
                 continue
             if f[0] == "params":
-                params = Params(*map(int, f[1:5]))
+                params = Params(*map(int, f[1:6]))
             elif f[0] == "beats":
                 raw = np.frombuffer((path.parent / f[1]).read_bytes(), dtype=np.uint8).reshape(-1, 2)
                 if len(raw) != int(f[2]):

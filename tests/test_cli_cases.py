@@ -196,7 +196,11 @@ CASES = [
     Case("batch", "measure {plate} {tmp}/missing.png {garbage} {ref} --json", 2,
          ("missing.png: No such file", "cannot decode image"), check_batch),
     Case("batch-core-limit", "measure {wide} {plate} --engine fixed --json", 2,
+         ("the image is 2100x40 px, larger than the core's MAX_W x MAX_H = 2048x2048; measure it part by part "
+          "(--roi)",), check_wide_part),
+    Case("batch-core-part-limit", "measure {wide} {plate} --engine fixed --roi --json", 2,
          ("2049x20 px, larger than the core's MAX_W x MAX_H = 2048x2048",), check_wide_part),
+    Case("roi-float", "measure {plate} --roi", 2, ("--roi chooses how a core engine sees the image",)),
     # images
     Case("twelve-bit", "measure {p12} --json", 0, (), check_twelve_bit),
     Case("stated-depth", "measure {p12} --json --bit-depth 16", 1, (), check_stated_depth),

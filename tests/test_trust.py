@@ -175,7 +175,7 @@ def test_core_measures_parts_up_to_its_frame_size(width, x0):
     img[10:31, x0:x0 + width] = 200
     cfg = LirsConfig(min_area=0)
     (fl,) = M.measure_image(img, cfg)
-    (fx,) = engines.measure_image(img, cfg, "fixed")
+    (fx,) = engines.measure_image(img, cfg, "fixed", roi=True)      # the image is wider than the core's frame
     assert fx["moments"] == fl["moments"] and fx["bbox"] == fl["bbox"] == [x0, 10, x0 + width - 1, 30]
     assert fx["status"] == fl["status"] == (["border", "centrosymmetric"] if x0 == 0 else ["centrosymmetric"])
 
@@ -184,6 +184,8 @@ def test_core_refuses_a_larger_part_by_its_own_size():
     img = np.zeros((40, 2100), np.uint8)
     img[10:31, 20:2069] = 200
     with pytest.raises(LirsError, match=r"2049x21 px, larger than the core's MAX_W x MAX_H = 2048x2048"):
+        engines.measure_image(img, LirsConfig(min_area=0), "fixed", roi=True)
+    with pytest.raises(LirsError, match=r"^the image is 2100x40 px, larger than the core's MAX_W x MAX_H"):
         engines.measure_image(img, LirsConfig(min_area=0), "fixed")
 
 

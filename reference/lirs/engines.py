@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """The core engines behind `--engine fixed|rtl|hls`: the same frames, the same records.
 
-Software finds the parts (lirs.preprocess) and sends each part's region of interest to the core as one
-frame, as the paper does; the record comes back in ROI coordinates and is turned into the same object
-schema as the float reference, in full-image coordinates. Settings the core cannot carry out are refused
+The image goes to the core once, as one frame: software only preprocesses it as the float reference does
+(denoise, the threshold, morphology), the core finds the parts and sends a record per part, which becomes
+the float reference's object schema. With `roi`, software finds the parts instead (lirs.preprocess) and
+sends each part's region of interest as a frame of its own, as the paper does: for images larger than the
+core's frame or with more parts than MAX_PARTS. Settings the core cannot carry out are refused
 (check_core), never answered differently from the float engine.
 """
 
@@ -20,7 +22,7 @@ from .fixed.layout import FLAGS
 from .fixed.params import ANGLE_W, CENT_FRAC, Params
 from .fixed.post import unpack
 from .moments import NAMES, shift
-from .preprocess import PreprocessConfig, find_parts
+from .preprocess import PreprocessConfig, binarise, denoised, find_parts, morphology
 
 ENGINES = ("fixed", "rtl", "hls")
 # pad ROIs by one pixel so that the core's border flag means "touches the image border"
@@ -56,6 +58,27 @@ def registers(cfg, threshold=None):
     }
 
 
+def polarity_threshold(t, dark):
+    """THRESHOLD for the float reference's threshold t: it takes g <= t as a dark part, the core g < THRESHOLD."""
+    if dark and t > 254:
+        raise LirsError("a dark-part threshold of 255 cannot be expressed in the core's THRESHOLD register")
+    return t + 1 if dark else t
+
+
+def core_frame(gray, cfg, pre):
+    """The frame and the THRESHOLD and CTRL values whose part pixels are the float reference's: the
+    (denoised) image, or after morphology the mask itself (255 part, 0 background); None when the float
+    reference finds no threshold (Otsu on a constant image)."""
+    if pre.threshold == "otsu" and gray.min() == gray.max():
+        return None
+    img = denoised(gray, pre)
+    b, t = binarise(img, cfg, pre)
+    if pre.open_px or pre.close_px:
+        return np.where(morphology(b, pre) > 0, 255, 0).astype(np.uint8), 128, 0
+    dark = cfg.polarity == "dark"
+    return img, polarity_threshold(t, dark), int(dark)
+
+
 def roi_frame(part, cfg, pre):
     """The frame the core sees for one part and the threshold register that reproduces the part's mask.
 
@@ -65,12 +88,8 @@ def roi_frame(part, cfg, pre):
     if pre.open_px or pre.close_px:
         return np.where(part.mask, 255, 0).astype(np.uint8), 128, "bright"
     dark = cfg.polarity == "dark"
-    if dark:
-        # the float reference takes g <= t as part, the core g < THRESHOLD
-        if part.threshold > 254:
-            raise LirsError("a dark-part threshold of 255 cannot be expressed in the core's THRESHOLD register")
-        return np.where(part.mask, part.gray, 255).astype(np.uint8), part.threshold + 1, "dark"
-    return np.where(part.mask, part.gray, 0).astype(np.uint8), part.threshold, "bright"
+    thr = polarity_threshold(part.threshold, dark)
+    return np.where(part.mask, part.gray, 255 if dark else 0).astype(np.uint8), thr, cfg.polarity
 
 
 # flags after which the record's direction is no answer (the float reference's null rule); an isotropic
@@ -156,8 +175,7 @@ def measure_parts(parts, cfg, engine, pre, params=None):
     for part in parts:
         img, thr, polarity = roi_frame(part, cfg, pre)
         rows, cols = fit_roi(part, params)
-        regs = registers(cfg, thr)
-        regs["CTRL"] = int(polarity == "dark")
+        regs = dict(registers(cfg, thr), CTRL=int(polarity == "dark"), MIN_BLOB=1)   # the part, whatever its size
         events += frame_events(img[rows, cols], regs)
         origins.append((part.origin[0] + cols.start, part.origin[1] + rows.start))
     words, extras = run_events(engine, events, params) if events else ([], [])
@@ -172,8 +190,36 @@ def measure_parts(parts, cfg, engine, pre, params=None):
     return objects
 
 
-def measure_image(gray, cfg=None, engine="fixed", pre=None):
-    """Objects of every part in a gray image, rotation against cfg.ref_angle_deg."""
+def measure_image(gray, cfg=None, engine="fixed", pre=None, roi=False, params=None):
+    """Objects of every part in a gray image, rotation against cfg.ref_angle_deg, ordered as the float
+    reference orders its parts (top to bottom, left to right); with roi, one frame per part."""
     cfg = cfg or LirsConfig()
     pre = pre or PreprocessConfig()
-    return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre)
+    params = params or Params()
+    if roi:
+        return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre, params)
+    check_core(cfg, params)
+    h, w = gray.shape
+    if w > params.MAX_W or h > params.MAX_H:
+        raise LirsError(f"the image is {w}x{h} px, larger than the core's MAX_W x MAX_H = "
+                        f"{params.MAX_W}x{params.MAX_H}; measure it part by part (--roi)")
+    if pre.min_blob > (1 << 16) - 1:
+        raise LirsError(f"min_blob {pre.min_blob} is more than the core's 16-bit MIN_BLOB register holds")
+    frame = core_frame(gray, cfg, pre)
+    if frame is None:
+        return []
+    img, thr, ctrl = frame
+    regs = dict(registers(cfg, thr), CTRL=ctrl, MIN_BLOB=pre.min_blob)
+    words, extras = run_events(engine, frame_events(img, regs), params)
+    records = [unpack(wd) for wd in words]
+    if not records or len(records) != max(records[0]["parts"], 1):
+        raise LirsError(f"engine {engine} returned {len(records)} records for one frame")
+    if records[0]["parts_dropped"]:
+        raise LirsError(f"the image holds {records[0]['parts'] + records[0]['parts_dropped']} parts, more than "
+                        f"the core's MAX_PARTS = {params.MAX_PARTS}; measure it part by part (--roi)")
+    alpha = registers(cfg)["ALPHA"]
+    objects = []
+    for f, extra in zip(records, extras):
+        if f["parts"]:
+            objects.append(dict(record_object(f, (0, 0), alpha), core=extra))
+    return sorted(objects, key=lambda o: (o["bbox"][1], o["bbox"][0]))

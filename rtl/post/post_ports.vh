@@ -20,6 +20,7 @@ localparam PIN_DESC_CS_THR = 76, PIN_DESC_CS_THR_LIMBS = 2;  // 17 bits
 localparam PIN_DESC_ISO_THR = 78, PIN_DESC_ISO_THR_LIMBS = 2;  // 17 bits
 localparam PIN_DESC_MIN_AREA = 80, PIN_DESC_MIN_AREA_LIMBS = 2;  // 32 bits
 localparam PIN_DESC_REF_ANGLE = 82, PIN_DESC_REF_ANGLE_LIMBS = 2;  // 24 bits
+localparam PIN_DESC_MIN_BLOB = 84, PIN_DESC_MIN_BLOB_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FLAGS = 0, POUT_REC_FLAGS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FRAME_ID = 1, POUT_REC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam POUT_REC_WIDTH = 2, POUT_REC_WIDTH_LIMBS = 1;  // 16 bits
@@ -49,8 +50,12 @@ localparam POUT_REC_C21 = 60, POUT_REC_C21_LIMBS = 2;  // 24 bits
 localparam POUT_REC_OVERLAP = 62, POUT_REC_OVERLAP_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_SMALL = 64, POUT_REC_AREA_SMALL_LIMBS = 2;  // 32 bits
 localparam POUT_REC_AREA_LARGE = 66, POUT_REC_AREA_LARGE_LIMBS = 2;  // 32 bits
+localparam POUT_REC_PART = 68, POUT_REC_PART_LIMBS = 1;  // 8 bits
+localparam POUT_REC_PARTS = 69, POUT_REC_PARTS_LIMBS = 1;  // 8 bits
+localparam POUT_REC_SPECKS = 70, POUT_REC_SPECKS_LIMBS = 1;  // 16 bits
+localparam POUT_REC_PARTS_DROPPED = 71, POUT_REC_PARTS_DROPPED_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_LIMBS = 10, PIN_PAGE_BASE = 64;
-localparam POUT_REC_HALVES = 68;
+localparam POUT_REC_HALVES = 72;
 localparam V_N = 80, V_N_LIMBS = 2;
 localparam V_M10 = 82, V_M10_LIMBS = 3;
 localparam V_M01 = 85, V_M01_LIMBS = 3;

@@ -49,6 +49,9 @@ def add_engine_args(p):
     g.add_argument("--engine", choices=ENGINES, default="float")
     g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON), float engine")
     g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
+    g.add_argument("--roi", action="store_true",
+                   help="core engines: send each part's region as a frame of its own (images larger than the "
+                        "core's frame, more parts than MAX_PARTS) instead of the image as one frame")
 
 
 def settings(args):
@@ -84,13 +87,15 @@ def measurer(args, cfg, pre):
         levels = number_pair(args.levels, "--levels", "LO,HI (two gray levels)") if args.levels else None
         if levels:
             check_levels(levels)
+        if args.roi:
+            raise LirsError("--roi chooses how a core engine sees the image; the float engine measures it whole")
         return lambda gray, cfg: measure_image(gray, cfg, args.mode, remc, pre, levels=levels)
     if args.mode != "binary" or args.remc or args.levels:
         raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")
     from .. import engines               # the fixed-point model and the core simulations load on demand
     from ..fixed.params import Params
     engines.check_core(cfg, Params())
-    return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre)
+    return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre, roi=args.roi)
 
 
 def _fmt(v, width):

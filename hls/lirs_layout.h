@@ -6,18 +6,19 @@
 #define LIRS_LAYOUT_VERSION 2
 #define LIRS_RECORD_WORDS 36
 
-#define LIRS_FLAG_EMPTY 0  // no stored part pixel (a frame that keeps no part sends one record so flagged); every derived field is 0
+#define LIRS_FLAG_EMPTY 0  // the frame keeps no part: its one record has every derived field 0
 #define LIRS_FLAG_TOO_SMALL 1  // part area below MIN_AREA
 #define LIRS_FLAG_BORDER 2  // bounding box touches the frame edge
 #define LIRS_FLAG_CENTROSYMMETRIC 3  // 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
 #define LIRS_FLAG_ISOTROPIC 4  // inertia isotropic within ISO_THR: the axis is ill-conditioned
 #define LIRS_FLAG_NO_SPLIT 5  // no candidate line gave sides differing by more than EQ_THR: direction is the axis only
-#define LIRS_FLAG_TABLE_FULL 6  // runs of the part did not fit the line table: its moments cover the stored runs, overlap and split not evaluated, direction is the axis only
+#define LIRS_FLAG_TABLE_FULL 6  // the part reaches the line where the line table overflowed, so it may have lost pixels: overlap and split not evaluated, direction is the axis only
 #define LIRS_FLAG_BAD_LINE 7  // a line shorter or longer than the first line of the frame
 #define LIRS_FLAG_NO_SOF 8  // beats outside any frame were dropped since the previous record
 #define LIRS_FLAG_OVERSIZE 9  // frame wider than MAX_W or taller than MAX_H: the excess was dropped
 #define LIRS_FLAG_TRUNCATED 10  // start of frame arrived before FRAME_H lines were complete
 #define LIRS_FLAG_PARTS_FULL 11  // the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
+#define LIRS_FLAG_RUNS_FULL 12  // the frame had more than MAX_RUNS runs: the parts after the line table's last run are not seen
 
 #define LIRS_REG_CTRL 0x00  // rw: bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
 #define LIRS_REG_CTRL_RESET 0x0u

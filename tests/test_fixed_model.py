@@ -18,7 +18,7 @@ from lirs.fixed.post import unpack
 from lirs.fixed.stream import binarize, default_regs
 from lirs.fixed.vectors import read_case, write_case
 
-from components import expected_parts, moments_of
+from components import expected_parts, first_runs, moments_of
 
 FIXED = Path(__file__).resolve().parents[1] / "reference" / "lirs" / "fixed"
 
@@ -164,12 +164,12 @@ EXPECTED_FAULT_FLAGS = {
     "missing_sof": [{"no_sof"}, {"no_sof"}],
     "oversize_width": [{"oversize", "border"}, set()],
     "oversize_height": [{"oversize", "border"}, set()],
-    "table_full": [{"table_full", "border"}] * 16 + [set()],      # 16 stripes, each cut by the table
+    "table_full": [{"table_full", "runs_full", "border"}] * 16 + [set()],    # 16 stripes, each cut by the table
     "empty": [{"empty", "too_small"}, set()],
     "reset_mid_frame": [{"no_sof"}],
     "tiny_frames": [{"empty", "too_small"}] * 3 + [set()],       # a lone pixel is a speck
 }
-STREAM_FLAGS = {"bad_line", "truncated", "no_sof", "oversize", "table_full", "empty", "parts_full"}
+STREAM_FLAGS = {"bad_line", "truncated", "no_sof", "oversize", "table_full", "empty", "parts_full", "runs_full"}
 
 
 @pytest.mark.parametrize("name", sorted(EXPECTED_FAULT_FLAGS))
@@ -193,21 +193,9 @@ def test_oversize_keeps_the_accepted_part():
     assert "oversize" in flag_names(r.fields["flags"])
 
 
-def first_runs(mask, max_runs):
-    """The pixels of the first max_runs runs of a mask in raster order."""
-    out, k = np.zeros_like(mask), 0
-    for y, row in enumerate(mask):
-        edges = np.flatnonzero(np.diff(np.r_[0, row.astype(np.int8), 0]))
-        for xa, xe in zip(edges[0::2], edges[1::2]):
-            if k < max_runs:
-                out[y, xa:xe] = True
-            k += 1
-    return out
-
-
-def test_table_full_cuts_only_the_parts_beyond_the_table():
-    """A part whose runs all fit is measured in full; one with runs beyond MAX_RUNS is table_full, with
-    the moments of its stored runs, the bounding box of all its pixels and the axis as its direction."""
+def test_table_full_cuts_only_the_parts_at_the_overflow():
+    """A part far above the line where the table overflowed is measured in full; one on it is table_full,
+    with the moments and box of its stored runs and the axis as its direction."""
     p = Params(MAX_RUNS=40)
     img = np.zeros((40, 30), np.uint8)
     img[2:12, 2:5] = img[9:12, 2:10] = 255          # part 0, an L: 10 runs, all stored
@@ -217,12 +205,12 @@ def test_table_full_cuts_only_the_parts_beyond_the_table():
     recs = [r.fields for r in run(frame_events(img, {"MIN_AREA": 0}), p)]
     assert [(f["part"], f["parts"]) for f in recs] == [(0, 2), (1, 2)]
     a, b = recs
-    assert flag_names(a["flags"]) == set() and a["n_runs"] == 10 and a["m00"] == 45 and a["n_used"] >= 1
-    stored = first_runs(mask, 40)
+    assert flag_names(a["flags"]) == {"runs_full"} and a["n_runs"] == 10 and a["m00"] == 45 and a["n_used"] >= 1
+    stored, y_f = first_runs(mask, 40)
     stored[:13] = False
-    assert flag_names(b["flags"]) == {"table_full"} and b["n_runs"] == 30
+    assert y_f == 29 and flag_names(b["flags"]) == {"runs_full", "table_full"} and b["n_runs"] == 30
     assert {k: b[k] for k in MOMENTS} == moments_of(stored)
-    assert (b["xmin"], b["xmax"], b["ymin"], b["ymax"]) == (3, 26, 14, 37)
+    assert (b["xmin"], b["xmax"], b["ymin"], b["ymax"]) == (3, 26, 14, 29)
     assert b["direction"] == b["axis"] and b["overlap"] == 0 and b["n_used"] == 0
 
 

@@ -9,7 +9,7 @@ import pytest
 from lirs.fixed.cases import frame_events, random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
-from lirs.fixed.parts import COUNT_MAX, connect
+from lirs.fixed.parts import connect
 from lirs.fixed.stream import line_runs
 
 from components import expected_parts, moments_of
@@ -31,13 +31,15 @@ def check_frame(mask, p=None, min_blob=16):
     """Every kept part of the frame against its component: order, counts, box, moments."""
     p = p or Params()
     got = records(mask, p, MIN_BLOB=min_blob)
-    want = expected_parts(mask, min_blob, p.MAX_PARTS)
+    want = expected_parts(mask, min_blob, p.MAX_PARTS, p.MAX_RUNS)
     assert len(got) == max(len(want.kept), 1)
     for k, f in enumerate(got):
-        assert (f["part"], f["parts"]) == (k, len(want.kept))
-        assert (f["specks"], f["parts_dropped"]) == (min(want.specks, COUNT_MAX), min(want.dropped, COUNT_MAX))
+        assert (f["part"], f["parts"], f["specks"], f["parts_dropped"]) == (k, len(want.kept), want.specks,
+                                                                              want.dropped)
         assert ("parts_full" in flag_names(f)) == (want.dropped > 0)
-    for f, part in zip(got, want.kept):
+        assert ("runs_full" in flag_names(f)) == want.full
+    for f, part, cut in zip(got, want.kept, want.cut):
+        assert ("table_full" in flag_names(f)) == cut
         ys, xs = np.nonzero(part)
         assert (f["xmin"], f["xmax"], f["ymin"], f["ymax"]) == (xs.min(), xs.max(), ys.min(), ys.max())
         assert {k: f[k] for k in MOMENTS} == moments_of(part)
@@ -80,10 +82,12 @@ def test_random_frames_of_several_parts(seed):
         w, h = (int(v) for v in rng.integers(24, 160, 2))
         mask = blobs(rng, w, h, int(rng.integers(0, 12)))
         mask |= rng.random((h, w)) < rng.choice([0, 0.01])      # specks
-        p = Params(MAX_PARTS=int(rng.integers(1, 10)))
+        p = Params(MAX_RUNS=int(rng.choice([4096, 300, 80])), MAX_PARTS=int(rng.integers(1, 10)))
         _, want = check_frame(mask, p, int(rng.integers(0, 60)))
-        seen |= {("parts", min(len(want.kept), 2)), ("dropped", want.dropped > 0), ("specks", want.specks > 0)}
-    assert seen == {(k, v) for k in ("dropped", "specks") for v in (False, True)} | {("parts", n) for n in (0, 1, 2)}
+        seen |= {("parts", min(len(want.kept), 2)), ("dropped", want.dropped > 0), ("specks", want.specks > 0),
+                 ("full", want.full), ("cut", any(want.cut))}
+    assert seen == {(k, v) for k in ("dropped", "specks", "full", "cut") for v in (False, True)} | \
+        {("parts", n) for n in (0, 1, 2)}
 
 
 @pytest.mark.parametrize("count", range(0, 18))
@@ -175,13 +179,16 @@ def test_parts_on_the_frame_border():
     assert [("border" in flag_names(f)) for f in got] == [True, False, True, True]
 
 
-def test_counters_saturate_at_16_bits():
+def test_counters_reach_max_runs():
+    """A part has a run, so specks and dropped parts stay below 2^16 as MAX_RUNS does."""
+    p = Params(MAX_W=512, MAX_H=520, MAX_RUNS=65535, MAX_PARTS=1)
     mask = np.zeros((520, 512), bool)
-    mask[::2, ::2] = True                            # 66 560 lone pixels: specks
-    got, want = check_frame(mask, Params(MAX_W=512, MAX_H=520))
-    assert want.specks > COUNT_MAX and got[0]["specks"] == COUNT_MAX
-    got, want = check_frame(mask, Params(MAX_W=512, MAX_H=520, MAX_PARTS=1), min_blob=1)
-    assert want.dropped > COUNT_MAX and got[0]["parts_dropped"] == COUNT_MAX and got[0]["parts"] == 1
+    mask[::2, ::2] = True                            # 66 560 lone pixels: the table keeps 65 535
+    got = records(mask, p, MIN_BLOB=2)
+    assert (got[0]["specks"], got[0]["parts"]) == (65535, 0)
+    assert {"runs_full", "empty"} <= flag_names(got[0])
+    got = records(mask, p, MIN_BLOB=1)
+    assert (got[0]["parts_dropped"], got[0]["parts"]) == (65534, 1)
 
 
 def test_min_blob_zero_and_one_keep_every_part():

@@ -21,7 +21,7 @@ from lirs.fixed.stream import default_regs
 from lirs.scene import Placement, Scene, render
 from lirs.shapes import SHAPE_NAMES
 from components import expected_parts
-from test_fixed_model import first_runs, run
+from test_fixed_model import run
 
 TURN = 1 << 24
 DEG = TURN / 360.0
@@ -58,23 +58,20 @@ def screen_deg(dx, dy_image):
 
 def expect_frame(mask, regs, p):
     """The records a correct core must produce for this frame mask: one per kept part, or the empty one."""
-    want = expected_parts(mask, regs["MIN_BLOB"], p.MAX_PARTS)
-    stored = first_runs(mask, p.MAX_RUNS)
-    out = [expect(part, stored, regs, p) for part in want.kept] or [expect(np.zeros_like(mask), stored, regs, p)]
+    want = expected_parts(mask, regs["MIN_BLOB"], p.MAX_PARTS, p.MAX_RUNS)
+    out = [expect(part, cut, regs, p) for part, cut in zip(want.kept, want.cut)]
+    out = out or [expect(np.zeros_like(mask), False, regs, p)]
     for k, e in enumerate(out):
         e.update(part=k, parts=len(want.kept), specks=want.specks, parts_dropped=want.dropped)
-        if want.dropped:
-            e["flags"].add("parts_full")
+        e["flags"] |= {name for name, on in (("parts_full", want.dropped), ("runs_full", want.full)) if on}
     return out
 
 
-def expect(part, stored, regs, p):
-    """The record of one part (its mask; stored: the pixels of the line table's runs); 'ambiguous' names
-    checks that float cannot decide."""
-    h, w = part.shape
+def expect(mask, full, regs, p):
+    """The record of one part (its mask; full: it reaches the line where the table overflowed); 'ambiguous'
+    names checks that float cannot decide."""
+    h, w = mask.shape
     e = {"width": w, "height": h, "flags": set(), "ambiguous": set()}
-    full = bool((part & ~stored).any())
-    mask = part & stored
     ys, xs = np.nonzero(mask)
     xs, ys = xs.astype(object), ys.astype(object)           # Python ints: exact at any size
     m = {f"m{i}{j}": int(sum(xs ** i * ys ** j)) if len(xs) else 0 for i in range(4) for j in range(4 - i)}
@@ -85,14 +82,12 @@ def expect(part, stored, regs, p):
         e["flags"].add("table_full")
     if n < regs["MIN_AREA"]:
         e["flags"].add("too_small")
-    if part.any():
-        ay, ax = np.nonzero(part)
-        e.update(xmin=int(ax.min()), xmax=int(ax.max()), ymin=int(ay.min()), ymax=int(ay.max()))
-        if e["xmin"] == 0 or e["ymin"] == 0 or e["xmax"] == w - 1 or e["ymax"] == h - 1:
-            e["flags"].add("border")
     if n == 0:
         e["flags"].add("empty")
         return e
+    e.update(xmin=int(min(xs)), xmax=int(max(xs)), ymin=int(min(ys)), ymax=int(max(ys)))
+    if e["xmin"] == 0 or e["ymin"] == 0 or e["xmax"] == w - 1 or e["ymax"] == h - 1:
+        e["flags"].add("border")
     fx, fy = Fraction(m["m10"], n), Fraction(m["m01"], n)
     e["xc"], e["yc"] = math.floor(fx * 2 ** 16 + Fraction(1, 2)), math.floor(fy * 2 ** 16 + Fraction(1, 2))
     mu = {(a, b): central(m, fx, fy, a, b) for a, b in ((2, 0), (1, 1), (0, 2), (3, 0), (2, 1), (1, 2), (0, 3))}

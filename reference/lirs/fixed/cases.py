@@ -89,6 +89,45 @@ def random_frames(seed, count, params=None, max_size=96):
     return events
 
 
+def parts_frames(seed, count, params=None, max_size=160):
+    """Frames of several parts: 0 to MAX_PARTS + 1 random parts, lone-pixel specks, random MIN_BLOB."""
+    params = params or Params()
+    rng = np.random.default_rng(seed)
+    events = []
+    for _ in range(count):
+        w, h = (int(v) for v in rng.integers(24, max_size + 1, 2))
+        mask = np.zeros((h, w), bool)
+        for _ in range(int(rng.integers(0, params.MAX_PARTS + 2))):
+            pw, ph = int(rng.integers(4, w // 2)), int(rng.integers(4, h // 2))
+            x, y = int(rng.integers(0, w - pw + 1)), int(rng.integers(0, h - ph + 1))
+            mask[y:y + ph, x:x + pw] |= random_part(rng, pw, ph)
+        mask |= rng.random((h, w)) < rng.choice([0.0, 0.002])
+        regs = dict(random_config(rng, params, h), MIN_BLOB=int(rng.integers(0, 40)))
+        events += frame_events(gray_frame(rng, mask, regs), regs)
+    return events
+
+
+def stress_frames():
+    """The shapes that stress a labeller, one frame each: merges on the last line, spirals, nests."""
+    frames = []
+    comb = np.zeros((30, 81), bool)
+    comb[1:29, 1:80:2] = True                                   # 40 teeth joined on their last line
+    comb[28, 1:80] = True
+    frames += [comb, comb[::-1].copy()]
+    u = np.zeros((40, 60), bool)
+    u[2:35, 4:10] = u[2:35, 50:56] = u[30:35, 4:56] = True
+    frames += [u, u[::-1].copy()]
+    spiral = np.zeros((64, 64), np.uint8)
+    t = np.linspace(0, 6 * np.pi, 400)
+    pts = np.stack([32 + np.linspace(2, 30, 400) * np.cos(t), 32 + np.linspace(2, 30, 400) * np.sin(t)], 1)
+    cv2.polylines(spiral, [pts.astype(np.int32)], False, 1, 2)
+    nested = np.zeros((70, 70), np.uint8)
+    for r, v in ((30, 1), (22, 0), (12, 1), (5, 0)):
+        cv2.circle(nested, (35, 35), r, v, -1)
+    frames += [spiral > 0, nested > 0]
+    return sum((frame_events(np.where(m, 200, 0).astype(np.uint8), {"MIN_BLOB": 1}) for m in frames), [])
+
+
 def fault_cases(params=None):
     """One stream per fault of SPEC section 3.1 (name -> events); each ends with a clean frame."""
     params = params or Params()
@@ -158,5 +197,7 @@ def suite(level="quick", seed=1, params=None):
     cases = {f"scene_{name}": scene_frames(name, angles, sizes, seed) for name in SHAPE_NAMES}
     for k in range(10 if full else 2):
         cases[f"random_{k:02d}"] = random_frames(seed * 1000 + k, 100 if full else 50, params)
+        cases[f"parts_{k:02d}"] = parts_frames(seed * 1000 + 500 + k, 40 if full else 20, params)
+    cases["stress_shapes"] = stress_frames()
     cases.update({f"fault_{name}": ev for name, ev in fault_cases(params).items()})
     return cases

@@ -6,18 +6,19 @@ RECORD_WORDS = 36
 
 # flag name -> bit of the record's flags field
 FLAGS = {
-    "empty": 0,  # no stored part pixel (a frame that keeps no part sends one record so flagged); every derived field is 0
+    "empty": 0,  # the frame keeps no part: its one record has every derived field 0
     "too_small": 1,  # part area below MIN_AREA
     "border": 2,  # bounding box touches the frame edge
     "centrosymmetric": 3,  # 180-degree self-overlap >= CS_THR: direction is the axis only (ambiguous by 180 degrees)
     "isotropic": 4,  # inertia isotropic within ISO_THR: the axis is ill-conditioned
     "no_split": 5,  # no candidate line gave sides differing by more than EQ_THR: direction is the axis only
-    "table_full": 6,  # runs of the part did not fit the line table: its moments cover the stored runs, overlap and split not evaluated, direction is the axis only
+    "table_full": 6,  # the part reaches the line where the line table overflowed, so it may have lost pixels: overlap and split not evaluated, direction is the axis only
     "bad_line": 7,  # a line shorter or longer than the first line of the frame
     "no_sof": 8,  # beats outside any frame were dropped since the previous record
     "oversize": 9,  # frame wider than MAX_W or taller than MAX_H: the excess was dropped
     "truncated": 10,  # start of frame arrived before FRAME_H lines were complete
     "parts_full": 11,  # the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
+    "runs_full": 12,  # the frame had more than MAX_RUNS runs: the parts after the line table's last run are not seen
 }
 
 # register name -> (byte offset, access, reset value, width in bits)

@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
-"""part_label (SPEC.md section 3.3): the frame's runs grouped into parts, and the parts the core keeps.
+"""part_label (SPEC.md section 4.1): the stored runs of a frame grouped into parts, and the parts kept.
 
-Two runs of adjacent lines belong to the same part when their pixels touch, diagonals included
-(8-connectivity, as the float reference's cv2.connectedComponents): [xa - 1, xb + 1] of one meets
-[xa', xb'] of the other. A part is complete once a line passes without a run of it; parts complete in
-the order of their last line, then of their leftmost pixel on that line. Parts smaller than MIN_BLOB are
-specks, dropped and counted; of the others the first MAX_PARTS to complete are kept, the rest dropped,
-counted and flagged `parts_full`. The line table (line_table, SPEC 3.4) stores the first MAX_RUNS runs
-of the frame; a part with a run beyond them is `table_full`, and its moments cover its stored runs.
+The post-frame stage labels the line table, not the stream: two stored runs of adjacent lines belong to
+the same part when their pixels touch, diagonals included (8-connectivity, as the float reference's
+cv2.connectedComponents): [xa - 1, xb + 1] of one meets [xa', xb'] of the other. Parts are ordered by
+their last line, then by their leftmost pixel on it (the order in which a pass down the frame finds
+them complete). Parts smaller than MIN_BLOB are specks, dropped and counted; of the others the first
+MAX_PARTS are kept, the rest dropped, counted and flagged `parts_full`. When the table overflowed
+(`runs_full`, at the line of its first run not stored), the parts on that line or the line above may
+have lost pixels: they are `table_full`.
 """
 
 from dataclasses import dataclass, field
@@ -15,9 +16,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .stream import faulhaber
-
-COUNT_MAX = (1 << 16) - 1        # specks and dropped parts are 16-bit saturating counters
-
 
 def connect(runs):
     """Part of every run, as the index of the part's first run (stream order)."""
@@ -52,36 +50,31 @@ class PartData:
     flags: set
     width: int                       # W_f, H_f of the frame
     height: int
-    index: int = 0                   # completion order among the kept parts
+    index: int = 0                   # order among the kept parts
     count: int = 0                   # parts kept in the frame
-    specks: int = 0                  # parts below MIN_BLOB, dropped (saturating)
-    dropped: int = 0                 # parts beyond MAX_PARTS, dropped (saturating)
-    runs: tuple = (np.zeros(0, np.int64),) * 3       # every run of the part, stream order
-    stored: np.ndarray = field(default_factory=lambda: np.zeros(0, bool))   # the runs the line table holds
-
-    def table(self):
-        """The part's runs in the line table (stream order)."""
-        return tuple(r[self.stored] for r in self.runs)
+    specks: int = 0                  # parts below MIN_BLOB, dropped
+    dropped: int = 0                 # parts beyond MAX_PARTS, dropped
+    runs: tuple = (np.zeros(0, np.int64),) * 3       # the part's stored runs, stream order
 
     @property
-    def lost(self):
-        return not self.stored.all()
+    def cut(self):
+        return "table_full" in self.flags
 
     def bbox(self):
-        """(xmin, xmax, ymin, ymax) of all the part's pixels, stored or not."""
+        """(xmin, xmax, ymin, ymax) of the part's pixels."""
         y, a, b = self.runs
         return int(a.min()), int(b.max()), int(y.min()), int(y.max())
 
     def row_sums(self):
-        """Per-line sums s_p(y) = sum of x^p over the part's stored pixels: int64 (4, height)."""
-        y, a, b = self.table()
+        """Per-line sums s_p(y) = sum of x^p over the part's pixels: int64 (4, height)."""
+        y, a, b = self.runs
         out = np.zeros((4, self.height), dtype=np.int64)
         for p, (lo, hi) in enumerate(zip(faulhaber(a - 1), faulhaber(b))):
             np.add.at(out[p], y, hi - lo)
         return out
 
     def moments(self):
-        """Raw moments m_pq = sum_y y^q s_p(y), p + q <= 3, of the stored runs, as Python ints."""
+        """Raw moments m_pq = sum_y y^q s_p(y), p + q <= 3, as Python ints."""
         s = self.row_sums()
         y = np.arange(self.height, dtype=np.int64)
         return {f"m{p}{q}": int(np.dot(s[p], y ** q)) for p in range(4) for q in range(4 - p)}
@@ -89,29 +82,34 @@ class PartData:
 
 def part_label(fd, p):
     """The PartData of every record of a closed frame (lirs.fixed.stream.FrameData), in record order."""
-    y, a, b = fd.runs
-    part = connect(fd.runs)
-    stored = np.arange(len(y)) < p.MAX_RUNS
-    area = np.bincount(part, weights=b - a + 1, minlength=len(y)).astype(np.int64)
-    # completion order: the last line, then the leftmost pixel on it (the part's first run of that line)
-    last_y = np.full(len(y), -1, np.int64)
-    last_x = np.zeros(len(y), np.int64)
-    for k in range(len(y)):
+    table = tuple(r[:p.MAX_RUNS] for r in fd.runs)
+    y, a, b = table
+    n = len(y)
+    part = connect(table)
+    area = np.bincount(part, weights=b - a + 1, minlength=n).astype(np.int64)
+    # the order: the last line, then the leftmost pixel on it (the part's first run of that line)
+    last_y = np.full(n, -1, np.int64)
+    last_x = np.zeros(n, np.int64)
+    for k in range(n):
         r = part[k]
         if y[k] > last_y[r]:
             last_y[r], last_x[r] = y[k], a[k]
-    roots = np.flatnonzero(part == np.arange(len(y)))
+    roots = np.flatnonzero(part == np.arange(n))
     roots = roots[np.lexsort((last_x[roots], last_y[roots]))]
     big = roots[area[roots] >= max(fd.regs["MIN_BLOB"], 1)]
     kept = big[:p.MAX_PARTS]
-    specks = min(len(roots) - len(big), COUNT_MAX)
-    dropped = min(len(big) - len(kept), COUNT_MAX)
+    specks, dropped = len(roots) - len(big), len(big) - len(kept)     # < 2^16: at most MAX_RUNS parts
     flags = set(fd.flags) | ({"parts_full"} if dropped else set())
+    full = len(fd.runs[0]) > p.MAX_RUNS
+    if full:
+        flags.add("runs_full")
+        y_f = int(fd.runs[0][p.MAX_RUNS])             # the line of the first run not stored
 
-    def record(index, mask):
-        return PartData(dict(fd.regs), fd.frame_id, set(flags), fd.width, fd.height, index, len(kept), specks,
-                        dropped, tuple(r[mask] for r in fd.runs), stored[mask])
+    def record(index, mask, root=None):
+        cut = full and root is not None and last_y[root] >= y_f - 1
+        return PartData(dict(fd.regs), fd.frame_id, flags | ({"table_full"} if cut else set()), fd.width,
+                        fd.height, index, len(kept), specks, dropped, tuple(r[mask] for r in table))
 
     if not len(kept):
-        return [record(0, np.zeros(len(y), bool))]
-    return [record(i, part == r) for i, r in enumerate(kept)]
+        return [record(0, np.zeros(n, bool))]
+    return [record(i, part == r, r) for i, r in enumerate(kept)]

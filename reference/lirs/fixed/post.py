@@ -176,24 +176,21 @@ def post_frame(pd, p, per_row=False):
     for name, v in m.items():
         check_width(name, v, p.MW(int(name[1]), int(name[2])))
     n = m["m00"]
-    full = pd.lost
-    table = pd.table()
+    full = pd.cut
+    table = pd.runs
     f = dict.fromkeys(FIELDS, 0)
     f.update(m)
     f.update(frame_id=pd.frame_id, width=pd.width, height=pd.height, n_runs=len(table[0]), part=pd.index,
              parts=pd.count, specks=pd.specks, parts_dropped=pd.dropped)
     inter = {"moments": m, "row_sums": pd.row_sums(), "table": table}
-    if full:
-        flags.add("table_full")
-    if len(pd.runs[0]):
-        f["xmin"], f["xmax"], f["ymin"], f["ymax"] = pd.bbox()
-        if f["xmin"] == 0 or f["ymin"] == 0 or f["xmax"] == pd.width - 1 or f["ymax"] == pd.height - 1:
-            flags.add("border")
     if n < regs["MIN_AREA"]:
         flags.add("too_small")
     if n == 0:
         flags.add("empty")
     else:
+        f["xmin"], f["xmax"], f["ymin"], f["ymax"] = pd.bbox()
+        if f["xmin"] == 0 or f["ymin"] == 0 or f["xmax"] == pd.width - 1 or f["ymax"] == pd.height - 1:
+            flags.add("border")
         cm = central_moments(m, p)
         ce = centroid(m, p)
         ax = axis_angle(cm, regs["ISO_THR"])

@@ -2,7 +2,7 @@
 # C simulation of the HLS core with g++ and the Xilinx ap_types headers.
 #   make -C hls                  build ../build/hls/lirs_hls
 #   make -C hls csim [VEC=dir]   check every case in dir (default: the quick suite, written by `lirs vectors`)
-#   make -C hls MAX_W=... MAX_H=... MAX_RUNS=... N_LINES=... BUILD=dir   another parameter set
+#   make -C hls MAX_W=... MAX_H=... MAX_RUNS=... N_LINES=... MAX_PARTS=... BUILD=dir   another parameter set
 # AP_TYPES: the ap_types bundled with hls4ml, or a Vitis installation's include directory.
 PYTHON   ?= ../.venv/bin/python
 LIRS     ?= ../.venv/bin/lirs
@@ -14,11 +14,13 @@ MAX_W    ?= 2048
 MAX_H    ?= 2048
 MAX_RUNS ?= 4096
 N_LINES  ?= 2
+MAX_PARTS ?= 16
 CXX      ?= g++
 CXXFLAGS ?= -O2
-PARAMS   := -DLIRS_MAX_W=$(MAX_W) -DLIRS_MAX_H=$(MAX_H) -DLIRS_MAX_RUNS=$(MAX_RUNS) -DLIRS_N_LINES=$(N_LINES)
+PARAMS   := -DLIRS_MAX_W=$(MAX_W) -DLIRS_MAX_H=$(MAX_H) -DLIRS_MAX_RUNS=$(MAX_RUNS) -DLIRS_N_LINES=$(N_LINES) \
+            -DLIRS_MAX_PARTS=$(MAX_PARTS)
 
-SRC  := lirs_core.cpp lirs_stream.cpp lirs_post.cpp lirs_tb.cpp
+SRC  := lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp lirs_tb.cpp
 HDR  := $(wildcard *.h)
 BIN  := $(BUILD)/lirs_hls
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Top level: the streaming stage and the post-frame stage run concurrently (DATAFLOW). The token FIFO
 // holds one frame's line table while the post-frame stage works on the previous frame's: the two banks
-// of SPEC 3.4.
+// of SPEC 3.3.
 #include "lirs_stages.h"
 
 using namespace lirs;
@@ -12,9 +12,9 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
                ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit, ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr,
                ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr, ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr,
                ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area, ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle,
-               ap_uint<32> n_beats, ap_uint<1> soft_reset,
-               ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& frames, ap_uint<32>& dropped,
-               ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
+               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob, ap_uint<32> n_beats, ap_uint<1> soft_reset,
+               ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& capacity, ap_uint<32>& frames,
+               ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
 #pragma HLS INTERFACE mode = axis port = video register_mode = both
 #pragma HLS INTERFACE mode = axis port = result register_mode = both
 #pragma HLS INTERFACE mode = s_axilite port = ctrl bundle = regs
@@ -27,10 +27,12 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
 #pragma HLS INTERFACE mode = s_axilite port = iso_thr bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = min_area bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = ref_angle bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = min_blob bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = n_beats bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = soft_reset bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = id bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = config bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = capacity bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = frames bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = dropped bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = status bundle = regs
@@ -43,6 +45,7 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
 #pragma HLS STREAM variable = closed_sof depth = 2
 #pragma HLS STREAM variable = closed_eol depth = 2
     stream_stage(video, tokens, closed_sof, closed_eol, ctrl, threshold, frame_h, alpha, iter_limit, eq_thr,
-                 cs_thr, iso_thr, min_area, ref_angle, n_beats, soft_reset, id, config, dropped, status);
+                 cs_thr, iso_thr, min_area, ref_angle, min_blob, n_beats, soft_reset, id, config, capacity, dropped,
+                 status);
     post_stage(tokens, closed_sof, closed_eol, result, n_beats, frames);
 }

@@ -35,8 +35,8 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
                ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit, ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr,
                ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr, ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr,
                ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area, ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle,
-               ap_uint<32> n_beats, ap_uint<1> soft_reset,
-               ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& frames, ap_uint<32>& dropped,
-               ap_uint<LIRS_REG_STATUS_WIDTH>& status);
+               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob, ap_uint<32> n_beats, ap_uint<1> soft_reset,
+               ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& capacity, ap_uint<32>& frames,
+               ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
 
 #endif

@@ -24,7 +24,7 @@ file mkdir $here/../build/hls
 cd $here/../build/hls
 open_project -reset vitis
 set_top lirs_core
-foreach src {lirs_core.cpp lirs_stream.cpp lirs_post.cpp} {
+foreach src {lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp} {
     add_files $here/$src -cflags $cflags
 }
 add_files -tb $here/lirs_tb.cpp -cflags $cflags

@@ -18,6 +18,9 @@
 #ifndef LIRS_N_LINES
 #define LIRS_N_LINES 2
 #endif
+#ifndef LIRS_MAX_PARTS
+#define LIRS_MAX_PARTS 16
+#endif
 
 namespace lirs {
 
@@ -25,6 +28,7 @@ constexpr int MAX_W = LIRS_MAX_W;
 constexpr int MAX_H = LIRS_MAX_H;
 constexpr int MAX_RUNS = LIRS_MAX_RUNS;
 constexpr int N_LINES = LIRS_N_LINES;
+constexpr int MAX_PARTS = LIRS_MAX_PARTS;
 
 constexpr int imax(int a, int b) { return a > b ? a : b; }
 
@@ -52,6 +56,7 @@ typedef ap_uint<YW + 1> h_t;       // H_f <= MAX_H
 typedef ap_uint<LEN_W> len_t;
 typedef ap_uint<NW> n_t;           // pixel counts: N, split areas, overlap
 typedef ap_uint<RW> run_idx_t;     // 0..MAX_RUNS
+typedef ap_uint<8> part_idx_t;     // 0..MAX_PARTS
 typedef ap_int<NORM_BITS + 1> norm_t;
 typedef ap_int<CORDIC_W> cordic_t;
 typedef ap_uint<Z_W> z_t;

@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
-// Post-frame stage (SPEC.md section 4): line_table's bank, then for every closed frame central_moments,
-// centroid, axis_angle, line_setup, table_walk (overlap and run_split), direction, c21 and result_pack.
+// Post-frame stage (SPEC.md section 4): line_table's bank, then for every closed frame part_label
+// (lirs_parts.cpp) and for every kept part its moments, central_moments, centroid, axis_angle,
+// line_setup, table_walk (overlap and run_split), direction, c21 and result_pack.
 #include "lirs_cordic.h"
 #include "lirs_stages.h"
 
 namespace lirs {
 namespace {
-
-struct Run {
-    x_t xa, xb;  // the line of a run follows from rowend
-};
 
 enum Event { EVENT_CLOSE_SOF, EVENT_CLOSE_EOL, EVENT_RESET, EVENT_END };
 
@@ -17,7 +14,7 @@ enum Event { EVENT_CLOSE_SOF, EVENT_CLOSE_EOL, EVENT_RESET, EVENT_END };
 // control token that ends the call.
 constexpr int STORE_MAX = MAX_RUNS + MAX_H + 3;
 
-// line_table (3.4), the bank side: store runs and line ends until a frame closes.
+// line_table (3.3), the bank side: store runs and line ends until a frame closes.
 Event line_table_store(hls::stream<Token>& tokens, Run runs[MAX_RUNS], run_idx_t rowend[MAX_H], run_idx_t& n,
                        h_t& lines) {
     static TablePart carry;  // the opened frame's part of the token that closed the previous frame
@@ -60,6 +57,76 @@ STORE:
         }
     }
     return ev;
+}
+
+// A kept part as the stages after part_label see it: its moments, box and runs (4.0).
+struct Part {
+    Moments m;
+    x_t xmin, xmax;
+    y_t ymin, ymax;
+    run_idx_t first, n_runs;  // its span of the gathered runs
+};
+
+// sum_{x=0..t} x^p for p = 1, 2, 3 (all 0 for t = -1)
+struct PowerSums {
+    ap_uint<SW1> f1;
+    ap_uint<SW2> f2;
+    ap_uint<SW3> f3;
+};
+
+PowerSums faulhaber(ap_int<XW + 1> t) {
+    PowerSums s;
+    const ap_uint<XW + 1> u = t < 0 ? ap_uint<XW + 1>(0) : ap_uint<XW + 1>(t);
+    s.f1 = (ap_uint<SW1 + 1>(u) * (u + 1)) >> 1;
+    s.f2 = ap_uint<SW2 + 3>(ap_uint<SW1 + 1>(u) * (u + 1)) * (2 * u + 1) / 6;
+    s.f3 = ap_uint<SW3>(s.f1) * s.f1;
+    return s;
+}
+
+// the part's moments (4.0): m_pq += y^q s_p for each run, s_p = sum of x^p over the run; and its box
+Part part_moments(const Run runs[MAX_RUNS], const y_t ys[MAX_RUNS], const PartSpan& span) {
+    Part p;
+    p.m.m00 = p.m.m10 = p.m.m01 = p.m.m20 = p.m.m11 = p.m.m02 = p.m.m30 = p.m.m21 = p.m.m12 = p.m.m03 = 0;
+    p.xmin = p.xmax = p.ymin = p.ymax = 0;
+    p.first = span.first;
+    p.n_runs = span.count;
+MOMENTS:
+    for (run_idx_t k = span.first; k < span.first + span.count; k++) {
+        const Run r = runs[k];
+        const y_t y = ys[k];
+        const ap_uint<2 * YW> y2 = ap_uint<2 * YW>(y) * y;
+        const ap_uint<3 * YW> y3 = y2 * y;
+        const PowerSums hi = faulhaber(r.xb), lo = faulhaber(ap_int<XW + 1>(r.xa) - 1);
+        const ap_uint<SW0> s0 = r.xb - r.xa + 1;
+        const ap_uint<SW1> s1 = hi.f1 - lo.f1;
+        const ap_uint<SW2> s2 = hi.f2 - lo.f2;
+        const ap_uint<SW3> s3 = hi.f3 - lo.f3;
+        p.m.m00 += s0;
+        p.m.m10 += s1;
+        p.m.m20 += s2;
+        p.m.m30 += s3;
+        p.m.m01 += y * s0;
+        p.m.m11 += y * s1;
+        p.m.m21 += y * s2;
+        p.m.m02 += y2 * s0;
+        p.m.m12 += y2 * s1;
+        p.m.m03 += y3 * s0;
+        if (k == span.first || r.xa < p.xmin) p.xmin = r.xa;
+        if (k == span.first || r.xb > p.xmax) p.xmax = r.xb;
+        if (k == span.first) p.ymin = y;
+        p.ymax = y;
+    }
+    return p;
+}
+
+// the part's line ends in the gathered runs, for lines 0 .. ymax (lines before ymin are empty)
+void part_rows(const y_t ys[MAX_RUNS], const Part& p, run_idx_t rowend[MAX_H]) {
+    run_idx_t k = p.first;
+ROWS:
+    for (int y = 0; y <= int(p.ymax); y++) {
+        while (k != p.first + p.n_runs && ys[k] <= y) k++;
+        rowend[y] = k;
+    }
 }
 
 struct Central {
@@ -226,9 +293,9 @@ constexpr int WALK_MAX = 2 * MAX_RUNS + MAX_H + 1;
 // moves to the next pair or takes one run: the one of row lo, or of row hi mirrored, that ends first.
 // That merge counts the overlap of row lo with the mirror of row hi, and every run taken is split by
 // every candidate line with q, r stepped from row to row (a DDA).
-void table_walk(const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H], const Frame& f, const Centroid& ce,
+void table_walk(const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H], const Part& p, const Centroid& ce,
                 const LineCoef lines[N_LINES], n_t& overlap, Split sp[N_LINES]) {
-    const n_t n = f.m.m00;
+    const n_t n = p.m.m00;
     ap_int<YW + 3> lo = ce.cy2 >> 1, hi = ce.cy2 - (ce.cy2 >> 1);
     Dda dlo[N_LINES], dhi[N_LINES], step[N_LINES];
 #pragma HLS ARRAY_PARTITION variable = dlo type = complete
@@ -236,7 +303,7 @@ void table_walk(const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H], const F
 #pragma HLS ARRAY_PARTITION variable = step type = complete
 WALK_SETUP:
     for (int l = 0; l < N_LINES; l++) {
-        const ap_int<K_W> k = lines[l].s * f.m.m10 + lines[l].c * (f.m.m01 - n * lo);
+        const ap_int<K_W> k = lines[l].s * p.m.m10 + lines[l].c * (p.m.m01 - n * lo);
         dlo[l] = floor_divmod(k, lines[l].d);
         step[l] = floor_divmod(ap_int<NW + LINE_W + 1>(n * lines[l].c), lines[l].d);
         dhi[l] = dlo[l];
@@ -246,23 +313,23 @@ WALK_SETUP:
         sp[l].yp = sp[l].yq = 0;
     }
     // row lo: runs [lo_beg, i_end), taken upwards from i; row hi: runs [j_beg, hi_end), downwards from j - 1
-    run_idx_t lo_beg = lo == 0 ? run_idx_t(0) : rowend[lo - 1], i = lo_beg, i_end = rowend[lo];
-    run_idx_t j_beg = hi == 0 ? run_idx_t(0) : rowend[hi - 1], hi_end = rowend[hi], j = hi_end;
+    run_idx_t lo_beg = lo == 0 ? p.first : rowend[lo - 1], i = lo_beg, i_end = rowend[lo];
+    run_idx_t j_beg = hi == 0 ? p.first : rowend[hi - 1], hi_end = rowend[hi], j = hi_end;
     n_t ov = 0;
 WALK:
     for (int k = 0; k < WALK_MAX; k++) {
 #pragma HLS PIPELINE II = 1
         const bool has_i = i != i_end, has_j = j != j_beg;
         if (!has_i && !has_j) {
-            if (lo <= f.ymin && hi >= f.ymax) break;
+            if (lo <= p.ymin && hi >= p.ymax) break;
             lo--;
             hi++;
-            if (lo >= f.ymin) {  // row lo ends where the previous one began
+            if (lo >= p.ymin) {  // row lo ends where the previous one began
                 i_end = lo_beg;
-                lo_beg = lo == 0 ? run_idx_t(0) : rowend[lo - 1];
+                lo_beg = lo == 0 ? p.first : rowend[lo - 1];
                 i = lo_beg;
             }
-            if (hi <= f.ymax) {  // row hi begins where the previous one ended
+            if (hi <= p.ymax) {  // row hi begins where the previous one ended
                 j_beg = hi_end;
                 hi_end = rowend[hi];
                 j = hi_end;
@@ -358,6 +425,10 @@ struct Record {
     ap_uint<LIRS_FIELD_AXIS_WIDTH> axis, direction, rotation, c21;
     ap_uint<LIRS_FIELD_OVERLAP_WIDTH> overlap;
     ap_uint<LIRS_FIELD_AREA_SMALL_WIDTH> area_small, area_large;
+    ap_uint<LIRS_FIELD_PART_WIDTH> part;
+    ap_uint<LIRS_FIELD_PARTS_WIDTH> parts;
+    ap_uint<LIRS_FIELD_SPECKS_WIDTH> specks;
+    ap_uint<LIRS_FIELD_PARTS_DROPPED_WIDTH> parts_dropped;
 };
 
 template <int W>
@@ -411,6 +482,10 @@ CLEAR:
     LIRS_PUT(w, OVERLAP, r.overlap);
     LIRS_PUT(w, AREA_SMALL, r.area_small);
     LIRS_PUT(w, AREA_LARGE, r.area_large);
+    LIRS_PUT(w, PART, r.part);
+    LIRS_PUT(w, PARTS, r.parts);
+    LIRS_PUT(w, SPECKS, r.specks);
+    LIRS_PUT(w, PARTS_DROPPED, r.parts_dropped);
 SEND:
     for (int k = 0; k < LIRS_RECORD_WORDS; k++) {
 #pragma HLS PIPELINE II = 1
@@ -423,34 +498,46 @@ SEND:
     }
 }
 
-// 4.1-4.9 for one closed frame
-void post_frame(const Frame& f, const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H],
-                hls::stream<result_word>& result) {
+// 4.1-4.9 for one kept part (k of parts.count), or the empty record of a frame that keeps none
+void post_part(const Frame& f, const Parts& parts, int k, const Run runs[MAX_RUNS], const y_t ys[MAX_RUNS],
+               hls::stream<result_word>& result) {
+    static run_idx_t rowend[MAX_H];
+    PartSpan none;
+    none.first = none.count = 0;
+    none.cut = false;
+    const PartSpan& span = parts.count == 0 ? none : parts.span[k];
+    const Part p = part_moments(runs, ys, span);
     Record r;
     r.flags = f.flags;
+    if (parts.dropped != 0) r.flags[LIRS_FLAG_PARTS_FULL] = 1;
+    if (span.cut) r.flags[LIRS_FLAG_TABLE_FULL] = 1;
     r.frame_id = f.id;
     r.width = f.width;
     r.height = f.height;
     r.n_used = 0;
-    r.n_runs = f.n_runs;
-    r.m = f.m;
+    r.n_runs = p.n_runs;
+    r.m = p.m;
+    r.part = k;
+    r.parts = parts.count;
+    r.specks = parts.specks;
+    r.parts_dropped = parts.dropped;
     r.xmin = r.xmax = r.ymin = r.ymax = 0;
     r.xc = r.yc = 0;
     r.axis = r.direction = r.rotation = r.c21 = 0;
     r.overlap = r.area_small = r.area_large = 0;
-    const n_t n = f.m.m00;
+    const n_t n = p.m.m00;
     if (n < f.regs.min_area) r.flags[LIRS_FLAG_TOO_SMALL] = 1;
     if (n == 0) {
         r.flags[LIRS_FLAG_EMPTY] = 1;
     } else {
-        r.xmin = f.xmin;
-        r.xmax = f.xmax;
-        r.ymin = f.ymin;
-        r.ymax = f.ymax;
-        if (f.xmin == 0 || f.ymin == 0 || f.xmax + 1 == f.width || f.ymax + 1 == f.height)
+        r.xmin = p.xmin;
+        r.xmax = p.xmax;
+        r.ymin = p.ymin;
+        r.ymax = p.ymax;
+        if (p.xmin == 0 || p.ymin == 0 || p.xmax + 1 == f.width || p.ymax + 1 == f.height)
             r.flags[LIRS_FLAG_BORDER] = 1;
-        const Central cm = central_moments(f.m);
-        const Centroid ce = centroid(f.m);
+        const Central cm = central_moments(p.m);
+        const Centroid ce = centroid(p.m);
         const Axis ax = axis_angle(cm, f.regs.iso_thr);
         LineCoef lines[N_LINES];
 #pragma HLS ARRAY_PARTITION variable = lines type = complete
@@ -462,18 +549,19 @@ void post_frame(const Frame& f, const Run runs[MAX_RUNS], const run_idx_t rowend
         if (ax.isotropic) r.flags[LIRS_FLAG_ISOTROPIC] = 1;
         r.direction = ax.axis;
         r.rotation = ap_uint<ANGLE_W - 1>(ax.axis - f.regs.ref_angle);  // modulo 180 degrees
-        if (!f.flags[LIRS_FLAG_TABLE_FULL]) {
+        if (!span.cut) {
             n_t ov;
             Split sp[N_LINES];
 #pragma HLS ARRAY_PARTITION variable = sp type = complete
-            table_walk(runs, rowend, f, ce, lines, ov, sp);
+            part_rows(ys, p, rowend);
+            table_walk(runs, rowend, p, ce, lines, ov, sp);
             const ap_uint<8> used = choose_line(sp, f.regs.iter_limit, n, f.regs.eq_thr);
             const bool centro = (ap_uint<NW + Q_FRAC>(ov) << Q_FRAC) >= f.regs.cs_thr * n;
             r.overlap = ov;
             r.n_used = used;
             if (centro) r.flags[LIRS_FLAG_CENTROSYMMETRIC] = 1;
             if (used != 0) {
-                const Dir d = direction(sp[used - 1], f.m);
+                const Dir d = direction(sp[used - 1], p.m);
                 r.area_small = d.small;
                 r.area_large = d.large;
                 if (!centro) {
@@ -494,6 +582,8 @@ void post_stage(hls::stream<Token>& tokens, hls::stream<Frame>& closed_sof, hls:
                 hls::stream<result_word>& result, ap_uint<32> n_beats, ap_uint<32>& frames) {
     static Run runs[MAX_RUNS];
     static run_idx_t rowend[MAX_H];
+    static Run part_runs[MAX_RUNS];  // part_label's gathered runs, part after part, and their lines
+    static y_t part_y[MAX_RUNS];
 #pragma HLS BIND_STORAGE variable = runs type = ram_2p impl = bram
 #pragma HLS BIND_STORAGE variable = rowend type = ram_2p impl = bram
     static run_idx_t n;       // runs stored for the frame being streamed
@@ -510,8 +600,15 @@ EVENTS:
             count = 0;
             continue;
         }
-        post_frame(ev == EVENT_CLOSE_SOF ? closed_sof.read() : closed_eol.read(), runs, rowend, result);
-        count++;
+        const Frame f = ev == EVENT_CLOSE_SOF ? closed_sof.read() : closed_eol.read();
+        Parts parts;
+        part_label(runs, rowend, lines, f, parts, part_runs, part_y);
+    PARTS:
+        for (int k = 0; k < (parts.count == 0 ? 1 : int(parts.count)); k++) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_PARTS
+            post_part(f, parts, k, part_runs, part_y, result);
+            count++;
+        }
         n = 0;
         lines = 0;
     }

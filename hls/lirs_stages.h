@@ -19,6 +19,7 @@ struct Regs {
     ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr;
     ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area;
     ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle;
+    ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob;
 };
 
 struct Moments {
@@ -38,13 +39,11 @@ struct Moments {
 struct Frame {
     Regs regs;
     ap_uint<16> id;
-    ap_uint<16> flags;  // stream flags (no_sof, bad_line, oversize, truncated, table_full), record bits
+    ap_uint<16> flags;  // stream flags (no_sof, bad_line, oversize, truncated, runs_full), record bits
     w_t width;
     h_t height;
-    Moments m;
-    x_t xmin, xmax;
-    y_t ymin, ymax;
     run_idx_t n_runs;
+    y_t y_f;            // runs_full: the line of the first run not stored
 };
 
 // Line-table events of one frame at one beat, in this order: a run ended (stored if the table has room),
@@ -74,8 +73,29 @@ void stream_stage(hls::stream<video_beat>& video, hls::stream<Token>& tokens, hl
                   ap_uint<LIRS_REG_ALPHA_WIDTH> alpha, ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit,
                   ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr, ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr,
                   ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr, ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area,
-                  ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<32> n_beats, ap_uint<1> soft_reset,
-                  ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
+                  ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+                  ap_uint<32> n_beats, ap_uint<1> soft_reset, ap_uint<32>& id, ap_uint<32>& config,
+                  ap_uint<32>& capacity, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
+
+// A stored run; its line follows from the line ends (rowend).
+struct Run {
+    x_t xa, xb;
+};
+
+// part_label (4.0): the kept parts, each a span of the gathered runs
+struct PartSpan {
+    run_idx_t first, count;
+    bool cut;  // table_full: the part reaches the line where the table overflowed
+};
+
+struct Parts {
+    part_idx_t count;
+    ap_uint<16> specks, dropped;
+    PartSpan span[MAX_PARTS];
+};
+
+void part_label(const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H], h_t lines, const Frame& f, Parts& parts,
+                Run part_runs[MAX_RUNS], y_t part_y[MAX_RUNS]);
 
 void post_stage(hls::stream<Token>& tokens, hls::stream<Frame>& closed_sof, hls::stream<Frame>& closed_eol,
                 hls::stream<result_word>& result, ap_uint<32> n_beats, ap_uint<32>& frames);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Streaming stage (SPEC.md section 3): frame_ctrl, binarize, moment_acc and the run side of line_table,
-// one beat per clock. Runs and line ends go to the post-frame stage as tokens, closed frames as Frame.
+// Streaming stage (SPEC.md section 3): frame_ctrl, binarize and the run side of line_table, one beat per
+// clock. Runs and line ends go to the post-frame stage as tokens, closed frames as Frame.
 #include "lirs_stages.h"
 
 namespace lirs {
@@ -9,12 +9,6 @@ namespace {
 // The line being streamed.
 struct Line {
     len_t x;                  // beats of the line so far, saturating
-    ap_uint<2 * XW> x2;       // x^2 and x^3 by finite differences (exact while x < MAX_W)
-    ap_uint<3 * XW> x3;
-    ap_uint<SW0> s0;        // row sums s_p = sum of x^p over the line's part pixels
-    ap_uint<SW1> s1;
-    ap_uint<SW2> s2;
-    ap_uint<SW3> s3;
     bool in_run;
     x_t xa;                   // first pixel of the open run
 };
@@ -24,11 +18,8 @@ struct Open {
     bool open;
     Frame f;
     len_t y;                  // lines so far, saturating
-    ap_uint<2 * YW> y2;       // y^2 and y^3 by finite differences (exact while y < MAX_H)
-    ap_uint<3 * YW> y3;
     len_t w_ref;              // saturated length of the first complete line
     bool w_ref_ok;
-    bool any;                 // a part pixel was seen: the bounding box is valid
 };
 
 struct State {
@@ -41,27 +32,8 @@ struct State {
 
 void clear_line(Line& l) {
     l.x = 0;
-    l.x2 = 0;
-    l.x3 = 0;
-    l.s0 = 0;
-    l.s1 = 0;
-    l.s2 = 0;
-    l.s3 = 0;
     l.in_run = false;
     l.xa = 0;
-}
-
-void clear_moments(Moments& m) {
-    m.m00 = 0;
-    m.m10 = 0;
-    m.m01 = 0;
-    m.m20 = 0;
-    m.m11 = 0;
-    m.m02 = 0;
-    m.m30 = 0;
-    m.m21 = 0;
-    m.m12 = 0;
-    m.m03 = 0;
 }
 
 TablePart no_events() {
@@ -79,33 +51,12 @@ len_t sat_inc(len_t v) { return v == len_t(~len_t(0)) ? v : len_t(v + 1); }
 // binarize (3.2)
 bool binarize(ap_uint<8> g, const Regs& r) { return (g >= r.threshold) != (r.ctrl[0] == 1); }
 
-// moment_acc (3.3) at a part pixel: s_p += x^p
-void moment_acc_pixel(Line& l) {
-    l.s0 += 1;
-    l.s1 += l.x;
-    l.s2 += l.x2;
-    l.s3 += l.x3;
-}
-
-// moment_acc (3.3) at the end of processed line y: m_pq += y^q s_p
-void moment_acc_line(Moments& m, const Line& l, y_t y, ap_uint<2 * YW> y2, ap_uint<3 * YW> y3) {
-    m.m00 += l.s0;
-    m.m10 += l.s1;
-    m.m20 += l.s2;
-    m.m30 += l.s3;
-    m.m01 += y * l.s0;
-    m.m11 += y * l.s1;
-    m.m21 += y * l.s2;
-    m.m02 += y2 * l.s0;
-    m.m12 += y2 * l.s1;
-    m.m03 += y3 * l.s0;
-}
-
-// line_table (3.4): the open run ends at xb; it is sent while the table has room
+// line_table (3.3): the open run ends at xb; it is sent while the table has room
 void end_run(Open& fr, Line& l, x_t xb, TablePart& out) {
     l.in_run = false;
     if (fr.f.n_runs == MAX_RUNS) {
-        fr.f.flags[LIRS_FLAG_TABLE_FULL] = 1;
+        if (!fr.f.flags[LIRS_FLAG_RUNS_FULL]) fr.f.y_f = fr.y;
+        fr.f.flags[LIRS_FLAG_RUNS_FULL] = 1;
         return;
     }
     fr.f.n_runs++;
@@ -114,7 +65,7 @@ void end_run(Open& fr, Line& l, x_t xb, TablePart& out) {
     out.xb = xb;
 }
 
-// frame_ctrl step 3 (3.1) with binarize, line_table and moment_acc for pixel (x, y)
+// frame_ctrl step 3 (3.1) with binarize and line_table for pixel (x, y)
 void pixel(Open& fr, Line& l, ap_uint<8> g, TablePart& out) {
     const bool in_h = fr.y < MAX_H;
     const len_t lim = fr.w_ref_ok && fr.w_ref < MAX_W ? fr.w_ref : len_t(MAX_W);
@@ -125,17 +76,6 @@ void pixel(Open& fr, Line& l, ap_uint<8> g, TablePart& out) {
         l.in_run = true;
         l.xa = l.x;
     }
-    if (part) {
-        moment_acc_pixel(l);
-        const x_t x = l.x;
-        if (!fr.any || x < fr.f.xmin) fr.f.xmin = x;
-        if (!fr.any || x > fr.f.xmax) fr.f.xmax = x;
-        if (!fr.any) fr.f.ymin = fr.y;
-        fr.f.ymax = fr.y;
-        fr.any = true;
-    }
-    l.x3 += 3 * l.x2 + 3 * l.x + 1;
-    l.x2 += 2 * l.x + 1;
     l.x = sat_inc(l.x);
 }
 
@@ -147,12 +87,7 @@ void end_line(Open& fr, Line& l, TablePart& out, bool cut) {
         fr.w_ref = l.x;
         fr.w_ref_ok = true;
     }
-    if (fr.y < MAX_H) {
-        moment_acc_line(fr.f.m, l, fr.y, fr.y2, fr.y3);
-        fr.y3 += 3 * fr.y2 + 3 * fr.y + 1;
-        fr.y2 += 2 * fr.y + 1;
-        out.eol = true;
-    }
+    if (fr.y < MAX_H) out.eol = true;
     fr.y = sat_inc(fr.y);
     clear_line(l);
 }
@@ -181,16 +116,11 @@ void open_frame(State& st, const Regs& live) {
     st.no_sof = false;
     fr.f.width = 0;
     fr.f.height = 0;
-    clear_moments(fr.f.m);
-    fr.f.xmin = fr.f.xmax = 0;
-    fr.f.ymin = fr.f.ymax = 0;
     fr.f.n_runs = 0;
+    fr.f.y_f = 0;
     fr.y = 0;
-    fr.y2 = 0;
-    fr.y3 = 0;
     fr.w_ref = 0;
     fr.w_ref_ok = false;
-    fr.any = false;
     clear_line(st.line);
 }
 
@@ -234,10 +164,12 @@ void stream_stage(hls::stream<video_beat>& video, hls::stream<Token>& tokens, hl
                   ap_uint<LIRS_REG_ALPHA_WIDTH> alpha, ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit,
                   ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr, ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr,
                   ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr, ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area,
-                  ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<32> n_beats, ap_uint<1> soft_reset,
-                  ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
+                  ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+                  ap_uint<32> n_beats, ap_uint<1> soft_reset, ap_uint<32>& id, ap_uint<32>& config,
+                  ap_uint<32>& capacity, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
     static State st;  // all zero at power-up: the reset state
-    const Regs live = {ctrl, threshold, frame_h, alpha, iter_limit, eq_thr, cs_thr, iso_thr, min_area, ref_angle};
+    const Regs live = {ctrl,   threshold, frame_h,  alpha,     iter_limit, eq_thr,
+                       cs_thr, iso_thr,   min_area, ref_angle, min_blob};
     if (soft_reset) {
         st.fr.open = false;
         st.next_id = 0;
@@ -255,6 +187,7 @@ BEATS:
     id = LIRS_REG_ID_RESET;
     config = ap_uint<32>(XW) | ap_uint<32>(YW) << 4 | ap_uint<32>(RW) << 8 | ap_uint<32>(N_LINES) << 16 |
              ap_uint<32>(LIRS_LAYOUT_VERSION) << 24;
+    capacity = ap_uint<32>(MAX_PARTS) | ap_uint<32>(MAX_RUNS) << 16;
     dropped = st.dropped;
     status = st.fr.open ? 1 : 0;  // bit 1 (post-frame busy) reads 0: the invocation ends with the engine idle
 }

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // lirs_hls [--check] CASE.vec: replays a golden-vector case (format: reference/lirs/fixed/vectors.py)
 // through lirs_core, with every register write and reset at its beat, and prints each record as
-// "record I W0 ... W33". With --check it compares every record field with the case's expected records;
+// "record I W0 ... W35". With --check it compares every record field with the case's expected records;
 // exit status 1 on a mismatch, 2 on an unreadable case.
 #include <cstdint>
 #include <cstdio>
@@ -19,7 +19,7 @@ using lirs_vec::Event;
 using lirs_vec::Words;
 
 // The rw registers, in the order of lirs_core's arguments.
-enum { CTRL, THRESHOLD, FRAME_H, ALPHA, ITER_LIMIT, EQ_THR, CS_THR, ISO_THR, MIN_AREA, REF_ANGLE, N_REGS };
+enum { CTRL, THRESHOLD, FRAME_H, ALPHA, ITER_LIMIT, EQ_THR, CS_THR, ISO_THR, MIN_AREA, REF_ANGLE, MIN_BLOB, N_REGS };
 
 struct Reg {
     const char* name;
@@ -27,8 +27,8 @@ struct Reg {
 };
 
 #define REG(NAME) {#NAME, LIRS_REG_##NAME##_RESET}
-const Reg REGS[N_REGS] = {REG(CTRL),   REG(THRESHOLD), REG(FRAME_H), REG(ALPHA),    REG(ITER_LIMIT),
-                          REG(EQ_THR), REG(CS_THR),    REG(ISO_THR), REG(MIN_AREA), REG(REF_ANGLE)};
+const Reg REGS[N_REGS] = {REG(CTRL),    REG(THRESHOLD), REG(FRAME_H),  REG(ALPHA),     REG(ITER_LIMIT), REG(EQ_THR),
+                          REG(CS_THR),  REG(ISO_THR),   REG(MIN_AREA), REG(REF_ANGLE), REG(MIN_BLOB)};
 
 int reg_index(const std::string& name) {
     for (int r = 0; r < N_REGS; r++)
@@ -52,11 +52,11 @@ class Host {
             b.id = b.dest = 0;
             video_.write(b);
         }
-        ap_uint<32> id, config, frames, dropped;
+        ap_uint<32> id, config, capacity, frames, dropped;
         ap_uint<LIRS_REG_STATUS_WIDTH> status;
         lirs_core(video_, result_, regs_[CTRL], regs_[THRESHOLD], regs_[FRAME_H], regs_[ALPHA], regs_[ITER_LIMIT],
-                  regs_[EQ_THR], regs_[CS_THR], regs_[ISO_THR], regs_[MIN_AREA], regs_[REF_ANGLE],
-                  ap_uint<32>(video_.size()), soft_reset, id, config, frames, dropped, status);
+                  regs_[EQ_THR], regs_[CS_THR], regs_[ISO_THR], regs_[MIN_AREA], regs_[REF_ANGLE], regs_[MIN_BLOB],
+                  ap_uint<32>(video_.size()), soft_reset, id, config, capacity, frames, dropped, status);
         if (soft_reset) since_reset_ = 0;
         while (!result_.empty()) {
             const result_word o = result_.read();
@@ -68,7 +68,8 @@ class Host {
                 since_reset_++;
             }
         }
-        return word_.empty() && video_.empty() && frames == since_reset_ && id == LIRS_REG_ID_RESET;
+        return word_.empty() && video_.empty() && frames == since_reset_ && id == LIRS_REG_ID_RESET &&
+               capacity == (uint32_t(lirs::MAX_PARTS) | uint32_t(lirs::MAX_RUNS) << 16);
     }
 
     void write(int reg, uint64_t value) { regs_[reg] = uint32_t(value); }
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string path = argv[argc - 1];
-    const int params[4] = {lirs::MAX_W, lirs::MAX_H, lirs::MAX_RUNS, lirs::N_LINES};
+    const int params[5] = {lirs::MAX_W, lirs::MAX_H, lirs::MAX_RUNS, lirs::N_LINES, lirs::MAX_PARTS};
     Case c;
     std::string err = lirs_vec::read_case(path, params, c);
     for (const Event& e : c.events)

@@ -4,6 +4,7 @@
 #ifndef LIRS_VECTORS_H
 #define LIRS_VECTORS_H
 
+#include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -71,12 +72,13 @@ inline std::string differences(const Words& got, const Words& want) {
     return out;
 }
 
-// Reads a case; `params` are this build's MAX_W, MAX_H, MAX_RUNS, N_LINES. Returns "" or what is wrong.
-inline std::string read_case(const std::string& path, const int params[4], Case& c) {
+// Reads a case; `params` are this build's MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS. Returns "" or what
+// is wrong.
+inline std::string read_case(const std::string& path, const int params[5], Case& c) {
     std::ifstream in(path);
     if (!in) return "cannot read";
     std::string line;
-    if (!std::getline(in, line) || line != "lirs-vectors 1") return "not a lirs vector file";
+    if (!std::getline(in, line) || line != "lirs-vectors 2") return "not a lirs vector file";
     const std::string dir = path.find('/') == std::string::npos ? "" : path.substr(0, path.rfind('/') + 1);
     uint64_t n_beats = 0;
     while (std::getline(in, line)) {
@@ -84,12 +86,12 @@ inline std::string read_case(const std::string& path, const int params[4], Case&
         std::string key;
         if (!(f >> key) || key[0] == '#' || key == "inter") continue;
         if (key == "params") {
-            int p[4] = {0, 0, 0, 0};
-            f >> p[0] >> p[1] >> p[2] >> p[3];
-            if (p[0] != params[0] || p[1] != params[1] || p[2] != params[2] || p[3] != params[3]) {
-                char msg[160];
-                std::snprintf(msg, sizeof msg, "params %d %d %d %d, but this build has %d %d %d %d", p[0], p[1],
-                              p[2], p[3], params[0], params[1], params[2], params[3]);
+            int p[5] = {0, 0, 0, 0, 0};
+            f >> p[0] >> p[1] >> p[2] >> p[3] >> p[4];
+            if (!std::equal(p, p + 5, params)) {
+                char msg[200];
+                std::snprintf(msg, sizeof msg, "params %d %d %d %d %d, but this build has %d %d %d %d %d", p[0],
+                              p[1], p[2], p[3], p[4], params[0], params[1], params[2], params[3], params[4]);
                 return msg;
             }
         } else if (key == "beats") {

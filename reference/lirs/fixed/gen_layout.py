@@ -104,7 +104,7 @@ def expression(expr, lang):
 
 
 def widths_c():
-    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {WIDTHS_HEADER}", "// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES.",
+    lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {WIDTHS_HEADER}", "// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS.",
              "#ifndef LIRS_WIDTHS_H", "#define LIRS_WIDTHS_H", ""]
     lines += [f'static_assert({lo} <= {n} && {n} <= {hi}, "{n} must lie in {lo}..{hi}");' for n, lo, hi in RANGES]
     lines += ["", "// contract constants (SPEC section 1)"]

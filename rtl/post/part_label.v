@@ -30,16 +30,16 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
 
     input  wire               clk;
     input  wire               rst;
-    input  wire               start;               // the passes over n_runs runs (done falls)
-    input  wire [RW-1:0]      n_runs;
-    input  wire [15:0]        min_blob;
+    input  wire               start;               // the passes over n_runs runs (done falls); the
+    input  wire [RW-1:0]      n_runs;              //   inputs hold until done
+    input  wire [15:0]        min_blob;            // (0 and 1 alike: every root has a pixel)
     input  wire               runs_full;
     input  wire [YW-1:0]      y_f;
     output reg                done;                // idle: the results below hold (and after a reset)
     output reg  [RW-1:0]      tb_addr;             // line table: {y, xb, xa}
     input  wire [TW-1:0]      tb_data;
     output reg  [PW-1:0]      parts;
-    output reg  [15:0]        specks, dropped;
+    output wire [15:0]        specks, dropped;
     input  wire [KW-1:0]      kp_addr;
     output wire [AW-1:0]      kp_root;
     output wire               kp_cut;
@@ -77,19 +77,23 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                      L_RUN = 5'd17, L_GOT = 5'd18, L_GOT_R = 5'd19, L_CHECK = 5'd20;
     reg  [4:0]    st, ret;
     reg  [1:0]    wait_n;
-    reg  [RW-1:0] n, j, k, i, pe, line0;          // run counts and indices
-    reg  [AW-1:0] x, rj, r, p;                     // entry addresses
+    reg  [RW-1:0] j, k, i, pe, line0;             // run indices: j the pass's run; connect: k and i on line y - 1
+    reg  [AW-1:0] x, rj, p;                        // entry addresses: x the find's run, or the root
+    reg  [RW-1:0] n_specks, n_dropped;             // at most MAX_RUNS parts
+    assign specks  = {{(16 - RW){1'b0}}, n_specks};
+    assign dropped = {{(16 - RW){1'b0}}, n_dropped};
     reg           in_line;                         // line0 / cur_y hold the line of the last run seen
     reg  [YW-1:0] cur_y;
     reg  [XW-1:0] ja, jb;                          // run j (connect)
-    reg  [15:0]   len, min_area;
+    reg  [XW:0]   len;
     reg  [EW-2:0] er;                              // area and key of root r
     wire [15:0]   er_area = er[AW +: 16];
     wire [AW-1:0] er_key = er[AW-1:0];
     wire [YW-1:0] t_y = tb_data[2*XW +: YW];
     wire [XW-1:0] t_xb = tb_data[XW +: XW], t_xa = tb_data[0 +: XW];
-    wire [15:0]   t_len = {{(16 - XW){1'b0}}, t_xb} - {{(16 - XW){1'b0}}, t_xa} + 16'd1;
-    wire [16:0]   sum = {1'b0, er_area} + {1'b0, len};
+    wire [XW:0]   t_len = {1'b0, t_xb} - {1'b0, t_xa} + 1'b1;
+    wire [15:0]   t_area = {{(15 - XW){1'b0}}, t_len};
+    wire [16:0]   sum = {1'b0, er_area} + {{(16 - XW){1'b0}}, len};
     wire          new_line = !in_line || t_y != cur_y;
 
     task read(input [RW-1:0] ta, input [AW-1:0] ea, input [4:0] then);
@@ -116,25 +120,23 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             st     <= IDLE;
             done   <= 1'b1;
             parts  <= {PW{1'b0}};
-            specks <= 16'd0;
-            dropped <= 16'd0;
+            n_specks  <= {RW{1'b0}};
+            n_dropped <= {RW{1'b0}};
         end else case (st)
             IDLE: if (start) begin
-                done     <= 1'b0;
-                n        <= n_runs;
-                min_area <= (min_blob == 16'd0) ? 16'd1 : min_blob;
-                parts    <= {PW{1'b0}};
-                specks   <= 16'd0;
-                dropped  <= 16'd0;
-                j        <= {RW{1'b0}};
-                in_line  <= 1'b0;
-                st       <= C_RUN;
+                done      <= 1'b0;
+                parts     <= {PW{1'b0}};
+                n_specks  <= {RW{1'b0}};
+                n_dropped <= {RW{1'b0}};
+                j         <= {RW{1'b0}};
+                in_line   <= 1'b0;
+                st        <= C_RUN;
             end
             WAIT: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
                   else st <= ret;
             // connect: run j, then the runs of line y - 1 from i on that it touches
-            C_RUN: if (j == n) begin
-                k       <= {RW{1'b0}};
+            C_RUN: if (j == n_runs) begin
+                j       <= {RW{1'b0}};
                 in_line <= 1'b0;
                 st      <= S_RUN;
             end else read(j, e_ra, C_GOT_RUN);
@@ -191,20 +193,20 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 st <= C_RUN;
             end
             // stats: roots final, each root's area and key
-            S_RUN: if (k == n) begin
-                k  <= {RW{1'b0}};
+            S_RUN: if (j == n_runs) begin
+                j  <= {RW{1'b0}};
                 st <= L_RUN;
-            end else read(k, k[AW-1:0], S_GOT);
+            end else read(j, j[AW-1:0], S_GOT);
             S_GOT: begin
                 len <= t_len;
                 if (new_line) begin
-                    line0   <= k;
+                    line0   <= j;
                     cur_y   <= t_y;
                     in_line <= 1'b1;
                 end
-                if (e_link == k[AW-1:0]) begin         // a root: its own first run
-                    write(k[AW-1:0], {1'b1, t_len, k[AW-1:0]});
-                    k  <= k + 1'b1;
+                if (e_link == j[AW-1:0]) begin         // a root: its own first run
+                    write(j[AW-1:0], {1'b1, t_area, j[AW-1:0]});
+                    j  <= j + 1'b1;
                     st <= S_RUN;
                 end else begin
                     p <= e_link;
@@ -212,8 +214,8 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 end
             end
             S_GOT_P: begin
-                r <= e_root ? p : e_link;
-                write(k[AW-1:0], {1'b0, 16'd0, e_root ? p : e_link});
+                x <= e_root ? p : e_link;
+                write(j[AW-1:0], {1'b0, 16'd0, e_root ? p : e_link});
                 if (e_root) begin
                     er <= e_q[EW-2:0];
                     st <= S_UPDATE;
@@ -223,24 +225,23 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 er <= e_q[EW-2:0];
                 st <= S_UPDATE;
             end
-            S_UPDATE: begin                        // k is the first of its part on this line if the key is not
-                write(r, {1'b1, sum[16] ? 16'hffff : sum[15:0], (er_key >= line0[AW-1:0]) ? er_key : k[AW-1:0]});
-                k  <= k + 1'b1;
+            S_UPDATE: begin                        // run j is its part's first on this line unless the key is
+                write(x, {1'b1, sum[16] ? 16'hffff : sum[15:0], (er_key >= line0[AW-1:0]) ? er_key : j[AW-1:0]});
+                j  <= j + 1'b1;
                 st <= S_RUN;
             end
             // select: the parts in order, at their key runs
-            L_RUN: if (k == n) begin
+            L_RUN: if (j == n_runs) begin
                 done <= 1'b1;
                 st   <= IDLE;
-            end else read(k, k[AW-1:0], L_GOT);
-            L_GOT: begin
-                cur_y <= t_y;
+            end else read(j, j[AW-1:0], L_GOT);
+            L_GOT: begin                           // tb_data keeps run j until L_CHECK
                 if (e_root) begin
-                    r  <= k[AW-1:0];
+                    x  <= j[AW-1:0];
                     er <= e_q[EW-2:0];
                     st <= L_CHECK;
                 end else begin
-                    r <= e_link;
+                    x <= e_link;
                     read(tb_addr, e_link, L_GOT_R);
                 end
             end
@@ -249,16 +250,16 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 st <= L_CHECK;
             end
             default: begin                         // L_CHECK
-                if (er_key == k[AW-1:0]) begin
-                    if (er_area < min_area) specks <= specks + 16'd1;
+                if (er_key == j[AW-1:0]) begin
+                    if (er_area < min_blob) n_specks <= n_specks + 1'b1;
                     else if (parts != PMAX) begin
                         k_we  <= 1'b1;
                         k_wa  <= parts[KW-1:0];
-                        k_wd  <= {runs_full && {1'b0, cur_y} + 1'b1 >= {1'b0, y_f}, r};
+                        k_wd  <= {runs_full && {1'b0, t_y} + 1'b1 >= {1'b0, y_f}, x};
                         parts <= parts + 1'b1;
-                    end else dropped <= dropped + 16'd1;
+                    end else n_dropped <= n_dropped + 1'b1;
                 end
-                k  <= k + 1'b1;
+                j  <= j + 1'b1;
                 st <= L_RUN;
             end
         endcase

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // Generated from reference/lirs/fixed/params.py by lirs.fixed.gen_layout; do not edit.
-// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES.
+// Included by lirs_params.h inside namespace lirs, after MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS.
 #ifndef LIRS_WIDTHS_H
 #define LIRS_WIDTHS_H
 

@@ -8,15 +8,17 @@ import re
 import numpy as np
 import pytest
 
-from lirs.fixed.cases import fault_cases, random_frames, scene_frames
+from lirs.fixed.cases import fault_cases, parts_frames, random_frames, scene_frames
+from lirs.fixed.core import frame_beats
 from lirs.fixed.params import Params
+from lirs.fixed.parts import part_label
 from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import __main__ as program_main
 from lirs.program import ports
 from lirs.program.build import ports_vh, program, step_bound
 from lirs.program.compiler import CompileError, Compiler
-from lirs.program.machine import Machine, MachineError
+from lirs.program.machine import Machine, MachineError, part_fields
 from lirs.program.randprog import random_listing
 
 PARAMS = [Params(), Params(16, 16, 2, 1), Params(64, 48, 40, 3), Params(100, 37, 8, 8),
@@ -41,25 +43,31 @@ def test_generated_rtl_is_current():
 
 @pytest.mark.parametrize("p", PARAMS, ids=lambda p: f"{p.MAX_W}x{p.MAX_H}-{p.MAX_RUNS}-{p.N_LINES}")
 def test_records_equal_the_model(p):
-    """Every field of every record, with the variables filled with noise before each frame (the RTL keeps
-    the last frame's values, so the program may rely on none of them), within step_bound instructions."""
-    events = random_frames(11, 60, p) + sum(fault_cases(p).values(), [])
+    """Every field of every record, with the variables and the record buffer filled with noise before
+    each frame and record (the RTL keeps the last values, so the program may rely on none of them), within
+    step_bound instructions a record."""
+    events = random_frames(11, 60, p) + parts_frames(12, 20, p) + sum(fault_cases(p).values(), [])
     if p.MAX_W >= 200 and p.MAX_H >= 200:
         events += scene_frames("plate", (17.0, 200.5), (120,), 11) + scene_frames("key", (300.0,), (90,), 11)
     m = Machine(program(), poison=np.random.default_rng(11))
     fds = frames(events, p)
+    records = 0
     for fd in fds:
-        want = post_frame(fd, p)
+        want = [post_frame(pd, p) for pd in part_label(fd, p)]
         m.steps = 0
         got = m.run_frame(fd, p)
-        assert m.steps <= step_bound(p.N_LINES), f"frame {fd.frame_id}: {m.steps} instructions"
-        assert got == want.words, {k: (v, want.fields[k]) for k, v in unpack(got).items() if v != want.fields[k]}
+        assert m.steps <= step_bound(p.N_LINES) * len(want), f"frame {fd.frame_id}: {m.steps} instructions"
+        assert len(got) == len(want), f"frame {fd.frame_id}"
+        for g, w in zip(got, want):
+            assert g == w.words, {k: (v, w.fields[k]) for k, v in unpack(g).items() if v != w.fields[k]}
         assert EVENT_ORDER.fullmatch(" ".join(m.events)), m.events
-    assert len(fds) > 60
+        records += len(got)
+    assert len(fds) > 80 and records >= len(fds) + (len(fds) // 4 if p.MAX_RUNS >= 40 else 0)
 
 
-# the order rtl/formal/f_post_seq_free.v assumes: one descriptor, one bank and one record per frame
-EVENT_ORDER = re.compile(r"take_frame free_descriptor( walk_overlap| walk_split)* release_table send_record")
+# the order of a frame's events: one descriptor, a record per kept part (or one), one bank
+EVENT_ORDER = re.compile(r"take_frame free_descriptor( take_part( walk_overlap| walk_split)* send_record)+"
+                         r" release_table")
 
 
 def compile_text(src):
@@ -95,19 +103,29 @@ def test_machine_checks_declared_widths():
         m.run()
 
 
-def test_take_frame_loads_the_moments():
-    """take_frame writes the descriptor's moments into the variables ports.TAKE_VARS (post_frame copies
-    them limb by limb to consecutive addresses): the port map refuses them declared in another order."""
-    def listing(names):
-        return "".join(f"{v}: u(40)\n" for v in names) + "def main():\n    take_frame()\n    send_record()\n"
-    m = Machine(compile_text(listing(ports.TAKE_VARS)))
-    m.moments = {name: 1000 + 7 * i for i, name in enumerate(ports.MOMENTS)}
-    m.run()
-    assert [m.variable(v) for v in ports.TAKE_VARS] == [1000 + 7 * i for i in range(len(ports.MOMENTS))]
-    swapped = list(ports.TAKE_VARS)
-    swapped[1], swapped[2] = swapped[2], swapped[1]
-    with pytest.raises(SystemExit, match="take_frame"):
-        ports_vh(compile_text(listing(swapped)))
+def test_take_part_loads_each_part_then_zeros():
+    """take_part writes the next kept part's moments, box, run count and cut flag into the variables
+    ports.PART_VARS, and zeros once no part is left; the port map exports their addresses."""
+    img = np.zeros((30, 40), np.uint8)
+    img[2:9, 3:12] = img[12:20, 20:38] = img[22:29, 1:6] = 200
+    fc = FrameCtrl(Params())
+    fc.write("FRAME_H", 30)
+    (fd,) = fc.feed(*frame_beats(img))
+    pds = part_label(fd, Params())
+    assert len(pds) == 3
+    class Recording(Machine):
+        def take_part(self):
+            super().take_part()
+            self.seen.append({v: self.variable(v) for v in ports.PART_VARS})
+
+    src = "".join(f"{v}: u(64)\n" for v in ports.PART_VARS)
+    src += "def main():\n    take_frame()\n" + "    take_part()\n    send_record()\n" * (len(pds) + 1)
+    m = Recording(compile_text(src))
+    m.parts, m.seen = list(pds), []
+    assert len(m.run()) == len(pds) + 1
+    assert m.seen == [part_fields(pd) for pd in pds] + [dict.fromkeys(ports.PART_VARS, 0)]
+    vh = ports_vh(program())
+    assert all(f"V_{v.upper()} = {program().symbols[v].addr}," in vh for v in ports.PART_VARS)
 
 
 def test_machine_reads_the_descriptor_only_while_held():

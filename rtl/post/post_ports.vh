@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // Generated from rtl/post/post_frame.lst by python -m lirs.program; do not edit.
 // The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the
-// ports, and the register-file variables take_frame loads and table_walk works on.
+// ports, and the register-file variables take_part loads and table_walk works on.
 /* verilator lint_off UNUSEDPARAM */
 localparam PIN_DESC_FRAME_ID = 0, PIN_DESC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_FLAGS = 1, PIN_DESC_FLAGS_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_WIDTH = 2, PIN_DESC_WIDTH_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_HEIGHT = 3, PIN_DESC_HEIGHT_LIMBS = 1;  // 16 bits
-localparam PIN_DESC_N_RUNS = 4, PIN_DESC_N_RUNS_LIMBS = 1;  // 16 bits
-localparam PIN_DESC_XMIN = 5, PIN_DESC_XMIN_LIMBS = 1;  // 12 bits
-localparam PIN_DESC_XMAX = 6, PIN_DESC_XMAX_LIMBS = 1;  // 12 bits
-localparam PIN_DESC_YMIN = 7, PIN_DESC_YMIN_LIMBS = 1;  // 12 bits
-localparam PIN_DESC_YMAX = 8, PIN_DESC_YMAX_LIMBS = 1;  // 12 bits
-localparam PIN_DESC_N_LINES = 9, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
+localparam PIN_DESC_N_LINES = 4, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
+localparam PIN_DESC_PARTS = 5, PIN_DESC_PARTS_LIMBS = 1;  // 8 bits
+localparam PIN_DESC_SPECKS = 6, PIN_DESC_SPECKS_LIMBS = 1;  // 16 bits
+localparam PIN_DESC_PARTS_DROPPED = 7, PIN_DESC_PARTS_DROPPED_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_ALPHA = 70, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
 localparam PIN_DESC_ITER_LIMIT = 72, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
 localparam PIN_DESC_EQ_THR = 74, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
@@ -54,30 +52,36 @@ localparam POUT_REC_PART = 68, POUT_REC_PART_LIMBS = 1;  // 8 bits
 localparam POUT_REC_PARTS = 69, POUT_REC_PARTS_LIMBS = 1;  // 8 bits
 localparam POUT_REC_SPECKS = 70, POUT_REC_SPECKS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_PARTS_DROPPED = 71, POUT_REC_PARTS_DROPPED_LIMBS = 1;  // 16 bits
-localparam PIN_DESC_LIMBS = 10, PIN_PAGE_BASE = 64;
+localparam PIN_DESC_LIMBS = 8, PIN_PAGE_BASE = 64;
 localparam POUT_REC_HALVES = 72;
-localparam V_N = 80, V_N_LIMBS = 2;
-localparam V_M10 = 82, V_M10_LIMBS = 3;
-localparam V_M01 = 85, V_M01_LIMBS = 3;
-localparam V_M20 = 88, V_M20_LIMBS = 4;
-localparam V_M11 = 92, V_M11_LIMBS = 4;
-localparam V_M02 = 96, V_M02_LIMBS = 4;
-localparam V_M30 = 100, V_M30_LIMBS = 4;
-localparam V_M21 = 104, V_M21_LIMBS = 4;
-localparam V_M12 = 108, V_M12_LIMBS = 4;
-localparam V_M03 = 112, V_M03_LIMBS = 4;
-localparam V_WALK_Q = 164, V_WALK_Q_LIMBS = 3;
-localparam V_WALK_R = 167, V_WALK_R_LIMBS = 3;
-localparam V_WALK_D = 170, V_WALK_D_LIMBS = 3;
-localparam V_WALK_RC = 173, V_WALK_RC_LIMBS = 3;
-localparam V_WALK_QC = 176, V_WALK_QC_LIMBS = 2;
-localparam V_WALK_CX2 = 178, V_WALK_CX2_LIMBS = 1;
-localparam V_WALK_CY2 = 179, V_WALK_CY2_LIMBS = 1;
-localparam V_NP = 180, V_NP_LIMBS = 2;
-localparam V_XP2 = 182, V_XP2_LIMBS = 3;
-localparam V_YP = 185, V_YP_LIMBS = 3;
-localparam V_NZ = 188, V_NZ_LIMBS = 1;
-localparam V_XZ = 189, V_XZ_LIMBS = 2;
-localparam V_YZ = 191, V_YZ_LIMBS = 2;
-localparam V_OVERLAP = 193, V_OVERLAP_LIMBS = 2;
+localparam V_N = 81, V_N_LIMBS = 2;
+localparam V_M10 = 83, V_M10_LIMBS = 3;
+localparam V_M01 = 86, V_M01_LIMBS = 3;
+localparam V_M20 = 89, V_M20_LIMBS = 4;
+localparam V_M11 = 93, V_M11_LIMBS = 4;
+localparam V_M02 = 97, V_M02_LIMBS = 4;
+localparam V_M30 = 101, V_M30_LIMBS = 4;
+localparam V_M21 = 105, V_M21_LIMBS = 4;
+localparam V_M12 = 109, V_M12_LIMBS = 4;
+localparam V_M03 = 113, V_M03_LIMBS = 4;
+localparam V_XMIN = 117, V_XMIN_LIMBS = 1;
+localparam V_XMAX = 118, V_XMAX_LIMBS = 1;
+localparam V_YMIN = 119, V_YMIN_LIMBS = 1;
+localparam V_YMAX = 120, V_YMAX_LIMBS = 1;
+localparam V_N_RUNS = 121, V_N_RUNS_LIMBS = 1;
+localparam V_CUT = 122, V_CUT_LIMBS = 1;
+localparam V_WALK_Q = 170, V_WALK_Q_LIMBS = 3;
+localparam V_WALK_R = 173, V_WALK_R_LIMBS = 3;
+localparam V_WALK_D = 176, V_WALK_D_LIMBS = 3;
+localparam V_WALK_RC = 179, V_WALK_RC_LIMBS = 3;
+localparam V_WALK_QC = 182, V_WALK_QC_LIMBS = 2;
+localparam V_WALK_CX2 = 184, V_WALK_CX2_LIMBS = 1;
+localparam V_WALK_CY2 = 185, V_WALK_CY2_LIMBS = 1;
+localparam V_NP = 186, V_NP_LIMBS = 2;
+localparam V_XP2 = 188, V_XP2_LIMBS = 3;
+localparam V_YP = 191, V_YP_LIMBS = 3;
+localparam V_NZ = 194, V_NZ_LIMBS = 1;
+localparam V_XZ = 195, V_XZ_LIMBS = 2;
+localparam V_YZ = 197, V_YZ_LIMBS = 2;
+localparam V_OVERLAP = 199, V_OVERLAP_LIMBS = 2;
 /* verilator lint_on UNUSEDPARAM */

@@ -16,10 +16,9 @@ REGS_BLOCK = 256                 # the register file comes in block RAMs of 256 
 
 
 def step_bound(n_lines):
-    """Instructions the program executes per frame at most: the fixed part, then per candidate line its
-    setup and direction (the Machine's most over the frames of tests/test_program.py, which checks it:
-    2890 at N_LINES = 1, 4570 at 2, 5402 at 3, 11965 at 8). The post-frame benches derive their
-    timeouts from it."""
+    """Instructions the program executes per record at most: the fixed part, then per candidate line its
+    setup and direction (tests/test_program.py checks it over its frames, records times the bound). The
+    post-frame benches derive their timeouts from it."""
     return 2500 + 1400 * n_lines
 
 
@@ -57,11 +56,8 @@ def prog_vh(prog):
 
 
 def ports_vh(prog):
-    take = [prog.symbols[name] for name in ports.TAKE_VARS]
-    if any(b.addr != a.addr + a.limbs for a, b in zip(take, take[1:])):
-        raise SystemExit(f"the variables {', '.join(ports.TAKE_VARS)} (take_frame's) must be declared in this order")
     lines = ["// SPDX-License-Identifier: Apache-2.0", f"// {HEADER}", "// The post-frame engine's address map (lirs/program/ports.py), in limbs of 16 bits: the",
-             "// ports, and the register-file variables take_frame loads and table_walk works on.", "/* verilator lint_off UNUSEDPARAM */"]
+             "// ports, and the register-file variables take_part loads and table_walk works on.", "/* verilator lint_off UNUSEDPARAM */"]
     for title, spaces in (("IN", ports.INPUTS), ("OUT", ports.OUTPUTS)):
         for space, fields in spaces.items():
             for name, (addr, limbs, width, _) in fields.items():
@@ -70,7 +66,7 @@ def ports_vh(prog):
     lines += [f"localparam PIN_DESC_LIMBS = {ports.DESC_LIMBS}, PIN_PAGE_BASE = {ports.PAGE_BASE};",
               f"localparam POUT_REC_HALVES = {ports.REC_HALVES};"]
     lines += [f"localparam V_{name.upper()} = {prog.symbols[name].addr}, V_{name.upper()}_LIMBS = "
-              f"{prog.symbols[name].limbs};" for name in ports.TAKE_VARS + ports.WALK_VARS]
+              f"{prog.symbols[name].limbs};" for name in ports.PART_VARS + ports.WALK_VARS]
     lines += ["/* verilator lint_on UNUSEDPARAM */", ""]
     return "\n".join(lines)
 

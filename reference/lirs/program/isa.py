@@ -45,9 +45,11 @@ COND = {name: i for i, name in enumerate(CONDS)}
 
 # events: what the engine hands over to the rest of the core
 EVENTS = (
-    "take_frame",        # wait for the descriptor of a closed frame: its moments are loaded into the
-                         # variables ports.TAKE_VARS, its other fields become the input ports
+    "take_frame",        # wait for the descriptor of a closed frame and for part_label on its bank: the
+                         # descriptor's fields and part_label's counts become the input ports
     "free_descriptor",   # the descriptor is read: the streaming stage may close the next frame into it
+    "take_part",         # the next kept part (zeros once none is left): its moments, box, run count and
+                         # cut flag into the variables ports.PART_VARS, by a pass over its runs; wait
     "walk_overlap",      # table_walk pass with the centrosymmetry overlap and the split of one line; wait
     "walk_split",        # table_walk pass with the split of one line only; wait
     "release_table",     # the line-table bank of the frame is free

@@ -3,7 +3,7 @@
 register file of 16-bit limbs, with the table_walk unit (on the same register file) and the record buffer.
 
     m = Machine(program)
-    words = m.run_frame(frame_data, params)       # the frame's 34 record words
+    records = m.run_frame(frame_data, params)     # the words of the frame's records
 
 The machine executes exactly what the RTL engine executes (the instruction semantics of lirs.program.isa)
 and checks, after every write, that each named variable holds a value inside its declared width: a value
@@ -15,6 +15,7 @@ import numpy as np
 
 from . import isa, ports
 from ..fixed.layout import FLAGS
+from ..fixed.parts import part_label
 from ..fixed.post import overlap as mirror_overlap
 
 MASK = 0xFFFF
@@ -60,20 +61,25 @@ def walk_pass(table, v, with_overlap):
     return out
 
 
-def descriptor_fields(fd, params):
-    """What the streaming stage hands over for a closed frame (lirs.fixed.stream.FrameData): SPEC 3's
-    results with table_full set, the stored run count, the frame's latched registers and N_LINES."""
-    y, a, b = fd.runs
-    full = len(y) > params.MAX_RUNS
-    flags = set(fd.flags) | ({"table_full"} if full else set())
-    regs = fd.regs
+def descriptor_fields(fd, params, pd):
+    """What take_frame hands over for a closed frame (lirs.fixed.stream.FrameData): SPEC 3's results with
+    runs_full set, N_LINES, the frame's latched registers, and part_label's counts (pd: any of its
+    PartData)."""
+    flags = set(fd.flags) | ({"runs_full"} if len(fd.runs[0]) > params.MAX_RUNS else set())
+    pages = {name: fd.regs[name.upper()] for name in ports.INPUTS["desc"] if name.upper() in fd.regs}
     return {"frame_id": fd.frame_id, "flags": sum(1 << FLAGS[f] for f in flags), "width": fd.width,
-            "height": fd.height, "n_runs": min(len(y), params.MAX_RUNS), "n_lines": params.N_LINES,
-            "xmin": int(a.min()) if len(y) else 0, "xmax": int(b.max()) if len(y) else 0,
-            "ymin": int(y.min()) if len(y) else 0, "ymax": int(y.max()) if len(y) else 0,
-            "alpha": regs["ALPHA"], "iter_limit": regs["ITER_LIMIT"], "eq_thr": regs["EQ_THR"],
-            "cs_thr": regs["CS_THR"], "iso_thr": regs["ISO_THR"], "min_area": regs["MIN_AREA"],
-            "ref_angle": regs["REF_ANGLE"], **fd.moments()}
+            "height": fd.height, "n_lines": params.N_LINES, "parts": pd.count, "specks": pd.specks,
+            "parts_dropped": pd.dropped, **pages}
+
+
+def part_fields(pd):
+    """What take_part loads into ports.PART_VARS for a kept part (None: the empty record's zeros)."""
+    if pd is None:
+        return dict.fromkeys(ports.PART_VARS, 0)
+    xmin, xmax, ymin, ymax = pd.bbox()
+    m = pd.moments()
+    return {**{var: m[name] for var, name in zip(ports.PART_VARS, ports.MOMENTS)}, "xmin": xmin, "xmax": xmax, "ymin": ymin,
+            "ymax": ymax, "n_runs": len(pd.runs[0]), "cut": int(pd.cut)}
 
 
 class Machine:
@@ -92,7 +98,7 @@ class Machine:
     def reset(self):
         self.trace = None                    # a list: every register-file write (pc, address, limb)
         self.step_hook = None                # called with the event before each table_walk pass
-        self.desc, self.moments, self.table = {}, {}, ((), (), ())
+        self.desc, self.parts, self.table = {}, [], ((), (), ())
         self.regs = list(self.prog.regs_init)
         self.pc, self.n_flag, self.z_flag, self.idx, self.stack = 0, 0, 0, 0, []
         self.steps = 0
@@ -125,32 +131,34 @@ class Machine:
 
     # ------------------------------------------------------------------ one frame
     def run_frame(self, fd, params):
-        """Run the program on one closed frame (lirs.fixed.stream.FrameData); the record's words."""
-        vals = descriptor_fields(fd, params)
-        self.desc = self.descriptor(vals)
-        self.moments = {name: vals[name] for name in ports.MOMENTS}
-        self.table = fd.table(params.MAX_RUNS)
+        """Run the program on one closed frame (lirs.fixed.stream.FrameData); the words of its records.
+        part_label is the model's (its RTL twin is tested against it in sim/test_part_label.py)."""
+        pds = part_label(fd, params)
+        self.desc = self.descriptor(descriptor_fields(fd, params, pds[0]))
+        self.parts = [pd for pd in pds if pd.count]
         return self.run()
 
     def run(self, max_steps=2_000_000):
-        """Run until the program sends its record; the record's words."""
-        self.record = [0] * ports.REC_HALVES
+        """Run one call of main, a frame; the words of every record it sends."""
+        self.records = []
+        self.record = self.buffer()
         self.events = []
         self.pc, self.stack, self.held = 0, [], False
         if self.poison is not None:          # the hardware keeps the last frame's values: rely on none
             noise = self.poison.integers(0, 1 << 16, len(self.regs))
             self.regs = [r if i in self.prog.constants else int(noise[i]) for i, r in enumerate(self.regs)]
         for _ in range(max_steps):
-            ins = self.code[self.pc]
+            self.step(self.code[self.pc])
             self.steps += 1
-            if ins.op == "EV" and isa.EVENTS[ins.a] == "send_record":
-                self.events.append("send_record")
-                self.pc += 1
-                break
-            self.step(ins)
-        else:
-            raise MachineError("program does not finish")
-        return [self.record[2 * i] | self.record[2 * i + 1] << 16 for i in range(ports.REC_HALVES // 2)]
+            if self.pc == 1:                 # main returned (address 0 calls it)
+                return self.records
+        raise MachineError("program does not finish")
+
+    def buffer(self):
+        """A record buffer as the last record but one left it: a record must write every field."""
+        if self.poison is None:
+            return [0] * ports.REC_HALVES
+        return [int(v) for v in self.poison.integers(0, 1 << 16, ports.REC_HALVES)]
 
     def variable(self, name):
         loc = self.prog.symbols[name]
@@ -165,11 +173,14 @@ class Machine:
                 limbs[addr + i] = v
         return limbs
 
-    def take(self):
-        """take_frame: the descriptor's moments into their variables (those the program declares)."""
-        for var, name in zip(ports.TAKE_VARS, ports.MOMENTS):
-            if var in self.prog.symbols:
-                self.set_variable(var, self.moments.get(name, 0))
+    def take_part(self):
+        """take_part: the next kept part's fields into their variables (those the program declares), its
+        runs for the walks."""
+        pd = self.parts.pop(0) if self.parts else None
+        for name, value in part_fields(pd).items():
+            if name in self.prog.symbols:
+                self.set_variable(name, value)
+        self.table = pd.runs if pd is not None else ((), (), ())
 
     def port_in(self, addr):
         if not self.held:                    # post_frame reads the stream's descriptor, held until freed
@@ -229,8 +240,12 @@ class Machine:
             self.events.append(ev)
             if ev in ("take_frame", "free_descriptor"):
                 self.held = ev == "take_frame"
-            if ev == "take_frame":
-                self.take()
+            if ev == "take_part":
+                self.take_part()
+            if ev == "send_record":
+                self.records.append([self.record[2 * i] | self.record[2 * i + 1] << 16
+                                     for i in range(ports.REC_HALVES // 2)])
+                self.record = self.buffer()
             if ev in ("walk_overlap", "walk_split"):
                 if self.step_hook:
                     self.step_hook(ev)

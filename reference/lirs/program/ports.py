@@ -1,15 +1,14 @@
 # SPDX-License-Identifier: Apache-2.0
 """The ports of the post-frame engine: what IN reads and OUT writes, limb by limb.
 
-Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over, from DESC_BASE,
-and the registers latched at the frame's SOF, which post_frame reads from the frame's page in lirs_regs
-(PAGE_BASE + 2 x the register's word address + the half). The descriptor's moments are no ports:
-take_frame writes them into the listing's variables TAKE_VARS, limb by limb as moment_acc shifts them
-out. Output ports: the record buffer (rec.*, one
-address per 16-bit half-word of the record, SPEC 6.2). Every field has the width it has at the largest
-parameter set; smaller cores pad with zeros. table_walk reads and writes its
-variables in the register file itself (WALK_VARS). rtl/post/post_ports.vh is generated from these tables
-(python -m lirs.program).
+Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over and part_label's
+counts, from DESC_BASE, and the registers latched at the frame's SOF, which post_frame reads from the
+frame's page in lirs_regs (PAGE_BASE + 2 x the register's word address + the half). A part's moments, box,
+run count and cut flag are no ports: take_part writes them into the listing's variables PART_VARS.
+Output ports: the record buffer (rec.*, one address per 16-bit half-word of the record, SPEC 6.2). Every
+field has the width it has at the largest parameter set; smaller cores pad with zeros. table_walk reads
+and writes its variables in the register file itself (WALK_VARS). rtl/post/post_ports.vh is generated from
+these tables (python -m lirs.program).
 """
 
 from ..fixed.layout import FIELDS, RECORD_WORDS, REGS
@@ -19,12 +18,13 @@ P = Params(**LARGEST)
 
 # (name, width in bits, signed), in address order from the space's base
 DESC = [
-    ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_runs", P.RW, 0),
-    ("xmin", P.XW, 0), ("xmax", P.XW, 0), ("ymin", P.YW, 0), ("ymax", P.YW, 0), ("n_lines", 4, 0),
+    ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0),
+    ("parts", 8, 0), ("specks", 16, 0), ("parts_dropped", 16, 0),
 ]
-# the descriptor's moments in moment_acc's order, and the variables take_frame loads them into
+# the moments of a part, and the variables take_part loads them into, with its box, runs and cut flag
 MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
-TAKE_VARS = ("N", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
+PART_VARS = ("N", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
+             "xmin", "xmax", "ymin", "ymax", "n_runs", "cut")
 # the listing's variables table_walk uses, in the register file (post_frame_prog.vh gives their addresses)
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")

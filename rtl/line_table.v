@@ -1,19 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
-// line_table (SPEC 3.4): run extraction into a double-buffered table, and the bank allocator.
+// line_table (SPEC 3.3): run extraction into a double-buffered table, and the bank allocator.
 //
 // Each bank holds a run table of MAX_RUNS x {y, xb, xa} in raster order, one RAM, single-port (SINGLE:
 // written while the bank streams, read while the post-frame stage holds it). A RAM per bank takes the
 // two writes of a SOF beat that cuts the previous frame's open line and opens a one-pixel line.
 //
 // Banks go to frames alternately: free -> streaming (alloc) -> closed, descriptor pending (three
-// cycles after the close, once moment_acc's and this table's last writes are done and lirs_regs has
-// latched the bank's register page) -> held by the post-frame stage (desc accepted) -> free
+// cycles after the close, once this table's last writes are done and lirs_regs has latched the
+// bank's register page) -> held by the post-frame stage (desc accepted) -> free
 // (rd_release). Descriptors come in frame order. The read port addresses the bank of the descriptor
 // accepted last (also in the accept's cycle); its data follows its address by two cycles (sdp_ram).
 module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eol, ev_cut, ev_cut_y, alloc,
                   next_bank, next_free, ev_close, page_busy, desc_valid, desc_ready, desc_bank, desc_n_runs,
-                  desc_full, rd_addr, rd_data, rd_release);
+                  desc_full, desc_y_f, rd_addr, rd_data, rd_release);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
@@ -39,7 +39,8 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     input  wire               desc_ready;
     output reg                desc_bank;
     output wire [RW-1:0]      desc_n_runs;
-    output wire               desc_full;
+    output wire               desc_full;   // runs_full: a run did not fit ...
+    output wire [YW-1:0]      desc_y_f;    // ... the line of the first one
     input  wire [RW-1:0]      rd_addr;
     output wire [YW+2*XW-1:0] rd_data;
     input  wire               rd_release;  // the post-frame stage is done with its bank
@@ -122,6 +123,7 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
 
             reg  [RW-1:0] n_runs, n_next;                 // n_next = n_runs + 1
             reg           room, full;
+            reg  [YW-1:0] y_f;
             wire          store = wr & room;
             wire [RW-1:0] after = store ? n_next : n_runs;
             always @(posedge clk) begin
@@ -130,11 +132,13 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
                     n_next <= {{(RW - 1){1'b0}}, 1'b1};
                     room   <= 1'b1;
                     full   <= 1'b0;
+                    y_f    <= {YW{1'b0}};
                 end else begin
                     n_runs <= after;
                     if (store) n_next <= n_next + 1'b1;
                     room   <= room & ~(store & (n_runs == LAST));
                     full   <= full | (wr & ~room);
+                    if (wr & ~room & ~full) y_f <= run[2 * XW +: YW];
                 end
             end
 
@@ -151,5 +155,6 @@ module line_table (clk, rst, ev_sof, ev_bank, ev_pix, ev_part, ev_x, ev_y, ev_eo
     assign rd_data     = post_bank ? bk[1].q_run : bk[0].q_run;
     assign desc_n_runs = desc_bank ? bk[1].n_runs : bk[0].n_runs;
     assign desc_full   = desc_bank ? bk[1].full : bk[0].full;
+    assign desc_y_f    = desc_bank ? bk[1].y_f : bk[0].y_f;
 endmodule
 `default_nettype wire

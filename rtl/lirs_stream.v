@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
 `include "lirs_layout.vh"
-// The streaming stage (SPEC 3): frame_ctrl (with binarize) -> moment_acc and line_table.
+// The streaming stage (SPEC 3): frame_ctrl (with binarize) -> line_table. It keeps nothing per part:
+// the post-frame stage finds the parts in the line table (SPEC 4.0).
 // Hands each closed frame to the post-frame stage as a descriptor (valid/ready, held stable while
 // not accepted) and serves the descriptor's bank of the line table on its read port.
 module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_video_tready,
                    s_axis_video_tuser, s_axis_video_tlast, cfg_ctrl, cfg_threshold, cfg_frame_h, sof,
                    sof_bank, page_busy, desc_valid, desc_ready, desc_bank, desc_frame_id, desc_flags,
-                   desc_width, desc_height, desc_n_runs, desc_next, desc_limb, desc_xmin, desc_xmax,
-                   desc_ymin, desc_ymax, rd_addr, rd_data, rd_release, in_frame, dropped);
+                   desc_width, desc_height, desc_n_runs, desc_y_f, rd_addr, rd_data, rd_release, in_frame,
+                   dropped);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
@@ -35,12 +36,7 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
     output wire [15:0]        desc_width;
     output wire [15:0]        desc_height;
     output wire [RW-1:0]      desc_n_runs;
-    input  wire               desc_next;   // the moments, a limb at a time (moment_acc)
-    output wire [15:0]        desc_limb;
-    output wire [XW-1:0]      desc_xmin;
-    output wire [XW-1:0]      desc_xmax;
-    output wire [YW-1:0]      desc_ymin;
-    output wire [YW-1:0]      desc_ymax;
+    output wire [YW-1:0]      desc_y_f;    // runs_full: the line of the first run not stored
     input  wire [RW-1:0]      rd_addr;
     output wire [YW+2*XW-1:0] rd_data;
     input  wire               rd_release;
@@ -70,26 +66,18 @@ module lirs_stream (clk, rst, s_axis_video_tdata, s_axis_video_tvalid, s_axis_vi
         .desc_width(desc_width), .desc_height(desc_height), .in_frame(in_frame), .dropped(dropped)
     );
 
-    moment_acc #(.MAX_W(MAX_W), .MAX_H(MAX_H)) u_moment_acc (
-        .clk(clk), .rst(rst),
-        .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
-        .ev_y(ev_y), .ev_eol(ev_eol), .ev_close(ev_close), .desc_take(desc_ready),
-        .desc_next(desc_next), .desc_limb(desc_limb),
-        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax)
-    );
-
     line_table #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_line_table (
         .clk(clk), .rst(rst),
         .ev_sof(ev_sof), .ev_bank(ev_bank), .ev_pix(ev_pix), .ev_part(ev_part), .ev_x(ev_x),
         .ev_y(ev_y), .ev_eol(ev_eol), .ev_cut(ev_cut), .ev_cut_y(ev_cut_y),
         .ev_close(ev_close), .alloc(alloc), .next_bank(next_bank), .next_free(next_free),
         .page_busy(page_busy), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_bank(desc_bank),
-        .desc_n_runs(desc_n_runs), .desc_full(full),
+        .desc_n_runs(desc_n_runs), .desc_full(full), .desc_y_f(desc_y_f),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release)
     );
 
     assign sof        = alloc;
     assign sof_bank   = next_bank;
-    assign desc_flags = fc_flags | ({15'd0, full} << `LIRS_FLAG_TABLE_FULL);
+    assign desc_flags = fc_flags | ({15'd0, full} << `LIRS_FLAG_RUNS_FULL);
 endmodule
 `default_nettype wire

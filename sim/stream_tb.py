@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Testbench parts shared by the streaming-stage tests (frame_ctrl, moment_acc, line_table, lirs_stream).
+"""Testbench parts shared by the streaming-stage tests (frame_ctrl, line_table, lirs_stream).
 
 Everything expected comes from the golden model (lirs.fixed.stream.FrameCtrl / FrameData); this module
 only makes stimulus, drives ports and turns FrameData into the values the hardware must hand over.
@@ -18,49 +18,18 @@ from lirs.fixed.cases import random_part
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
-from lirs.program.ports import MOMENTS, PAGED, limbs
+from lirs.program.ports import PAGED
 
 POST_REGS = PAGED                                   # lirs_regs pages them
 STREAM_REGS = ("CTRL", "THRESHOLD", "FRAME_H")     # frame_ctrl's inputs
 REG_WIDTHS = {"CTRL": 1, "THRESHOLD": 8, "FRAME_H": 16, "ALPHA": 24, "ITER_LIMIT": 8, "EQ_THR": 17,
-              "CS_THR": 17, "ISO_THR": 17, "MIN_AREA": 32, "REF_ANGLE": 24}
+              "CS_THR": 17, "ISO_THR": 17, "MIN_AREA": 32, "REF_ANGLE": 24, "MIN_BLOB": 16}
 
 
 def params():
     """The parameters the DUT was built with (simlib passes them as PARAM_<name>)."""
     names = ("MAX_W", "MAX_H", "MAX_RUNS")
     return Params(**{k: int(os.environ[f"PARAM_{k}"]) for k in names if f"PARAM_{k}" in os.environ})
-
-
-def moment_limbs(p):
-    """(moment, limbs) in the order moment_acc shifts its snapshot out: ceil(MW / 16) limbs each."""
-    return [(m, limbs(p.MW(int(m[1]), int(m[2])))) for m in MOMENTS]
-
-
-def moments_vector(fields, p):
-    """The moments of fields as moment_acc's snapshot holds them: limb-aligned, m00 in the lowest limbs."""
-    v, at = 0, 0
-    for name, n in moment_limbs(p):
-        v |= fields[name] << (16 * at)
-        at += n
-    return v
-
-
-async def shift_moments(dut):
-    """Read the descriptor's moments limb by limb (desc_limb, desc_next), from a falling edge; returns
-    at the falling edge after the last shift with desc_next low."""
-    out = {}
-    for name, n in moment_limbs(params()):
-        v = 0
-        for i in range(n):
-            await FallingEdge(dut.clk)
-            v |= int(dut.desc_limb.value) << (16 * i)
-            dut.desc_next.value = 1
-            await RisingEdge(dut.clk)
-        out[name] = v
-    await FallingEdge(dut.clk)
-    dut.desc_next.value = 0
-    return out
 
 
 def scale():
@@ -91,11 +60,9 @@ def accept_wait(ready):
 
 def bank_wait(p, ready, hold):
     """Cycles a SOF may wait for a bank while PostSide holds both: the older frame's descriptor comes
-    four cycles after its close, its moments are shifted out, it is accepted (accept_wait), its
-    n_runs <= MAX_RUNS runs are read (two cycles of read latency), it is held (hold) and released.
-    Twice that, as margin."""
-    shift = sum(n for _, n in moment_limbs(p)) + 1
-    return 2 * (4 + shift + accept_wait(ready) + p.MAX_RUNS + 2 + hold + 2)
+    four cycles after its close, it is accepted (accept_wait), its n_runs <= MAX_RUNS runs are read (two
+    cycles of read latency), it is held (hold) and released. Twice that, as margin."""
+    return 2 * (4 + accept_wait(ready) + p.MAX_RUNS + 2 + hold + 2)
 
 
 async def wait_for(dut, cond, limit, what):
@@ -229,9 +196,12 @@ def edge_segments(rng, p):
 def check_edge_frames(frames, p):
     """The first three frames are edge_masks' (parts in the far corner and far from the origin): each
     reached the largest coordinates its size allows."""
+    def far(f):                      # the largest x and y of the frame's runs
+        return max(xb for _, _, xb in f["all_runs"]), max(y for y, _, _ in f["all_runs"])
+
     wide, _, tall = frames[:3]
-    assert (wide["width"], wide["xmax"], wide["ymax"]) == (p.MAX_W, p.MAX_W - 1, wide["height"] - 1), wide
-    assert (tall["height"], tall["ymax"], tall["xmax"]) == (p.MAX_H, p.MAX_H - 1, tall["width"] - 1), tall
+    assert (wide["width"], *far(wide)) == (p.MAX_W, p.MAX_W - 1, wide["height"] - 1), wide
+    assert (tall["height"], *far(tall)[::-1]) == (p.MAX_H, p.MAX_H - 1, tall["width"] - 1), tall
 
 
 def random_regs(rng, frame_h):
@@ -258,7 +228,7 @@ def video_scenario(rng, p, plan, small=(40, 24)):
       extra        FRAME_H below the frame's lines: the rest is dropped (no_sof on the next frame)
       junk         beats without SOF before the frame (no_sof)
       wide/tall    wider than MAX_W / taller than MAX_H (oversize)
-      runs         more runs than MAX_RUNS (table_full)
+      runs         more runs than MAX_RUNS (runs_full)
       reset        reset after a random part of the frame (the frame never closes)
       split        registers rewritten in the middle of the frame (they only apply to the next one)
     The scenario ends with a lone SOF beat, which closes the last frame when FRAME_H = 0."""
@@ -323,12 +293,11 @@ def video_scenario(rng, p, plan, small=(40, 24)):
 
 def expect(fd, p):
     y, a, b = fd.runs
-    ty, ta, tb = fd.table(p.MAX_RUNS)
-    flags = set(fd.flags) | ({"table_full"} if len(y) > p.MAX_RUNS else set())
+    ty, ta, tb = (r[:p.MAX_RUNS] for r in fd.runs)
+    full = len(y) > p.MAX_RUNS
+    flags = set(fd.flags) | ({"runs_full"} if full else set())
     e = dict(frame_id=fd.frame_id, flags=sum(1 << FLAGS[f] for f in flags), width=fd.width,
-             height=fd.height, n_runs=len(ty), **fd.moments())
-    box = (int(a.min()), int(b.max()), int(y.min()), int(y.max())) if len(y) else (0, 0, 0, 0)
-    e.update(zip(("xmin", "xmax", "ymin", "ymax"), box))
+             height=fd.height, n_runs=len(ty), y_f=int(y[p.MAX_RUNS]) if full else 0)
     e.update({name.lower(): fd.regs[name] for name in POST_REGS})
     e["runs"] = list(zip(ty.tolist(), ta.tolist(), tb.tolist()))
     e["all_runs"] = list(zip(y.tolist(), a.tolist(), b.tolist()))
@@ -454,28 +423,24 @@ class PageSide:
 
 
 class PostSide:
-    """The post-frame stage's side of the descriptor and line-table ports: shifts the moments out of
-    each descriptor once offered (as take_frame does) if fields has them, then accepts it under random backpressure,
-    checks that its other fields hold still while waiting, reads the whole bank (in a random order),
-    holds the bank a random time, then pulses rd_release. While it offers desc_ready the read address
-    is 0: what it returns after an accept must already be the new bank's run 0."""
+    """The post-frame stage's side of the descriptor and line-table ports: accepts each descriptor under
+    random backpressure, checks that its fields hold still while waiting, reads the whole bank (in a
+    random order), holds the bank a random time, then pulses rd_release. While it offers desc_ready the
+    read address is 0: what it returns after an accept must already be the new bank's run 0."""
 
     def __init__(self, dut, rng, fields, ready=0.5, hold=8):
         self.dut, self.rng, self.ready, self.hold = dut, rng, ready, hold
-        self.fields = {name: getattr(dut, "desc_" + name) for name in fields if name not in MOMENTS}
-        self.shift = any(name in MOMENTS for name in fields)
+        self.fields = {name: getattr(dut, "desc_" + name) for name in fields}
         self.got = []                # (descriptor fields, runs list)
         dut.desc_ready.value = 0
-        if self.shift:
-            dut.desc_next.value = 0
         dut.rd_release.value = 0
         dut.rd_addr.value = 0
 
     async def run(self):
         dut, clk = self.dut, self.dut.clk
-        waiting, moments = None, None
+        waiting = None
         while True:
-            take = moments is not None and self.rng.random() < self.ready
+            take = waiting is not None and self.rng.random() < self.ready
             dut.desc_ready.value = take
             dut.rd_addr.value = 0
             await RisingEdge(clk)
@@ -487,11 +452,8 @@ class PostSide:
             assert waiting is None or desc == waiting, f"descriptor changed while waiting: {waiting} -> {desc}"
             if not take:
                 waiting = desc
-                if moments is None:
-                    moments = await shift_moments(dut) if self.shift else {}
                 continue
-            desc.update(moments)
-            waiting, moments = None, None
+            waiting = None
             dut.desc_ready.value = 0
             await cycles(dut, 2)
             first = self.sample()
@@ -536,7 +498,7 @@ def check_post(got, want, names):
 
 
 # ---------------------------------------------------------------------------------------------
-# Events as frame_ctrl hands them to moment_acc and line_table
+# Events as frame_ctrl hands them to line_table
 
 EV_NAMES = ("sof", "bank", "pix", "part", "x", "y", "eol", "cut", "cut_y", "close")
 
@@ -595,7 +557,7 @@ def frame_events(p, frames):
 
 
 class Events:
-    """Drives frame_ctrl's event outputs into moment_acc / line_table, one event per cycle or an idle
+    """Drives frame_ctrl's event outputs into line_table, one event per cycle or an idle
     cycle (probability idle). A SOF waits until can_open(bank); with alloc, the allocation pulse goes
     out in the cycle before the SOF event, as frame_ctrl's. Inputs change on the falling edge.
     run() fails after limit + IDLE_RUN cycles in a row without an event (a SOF waiting for its bank,

@@ -100,7 +100,7 @@ def check(frames, want):
     assert len(frames) == len(want), f"{len(frames)} frames closed, model closed {len(want)}"
     for i, (f, w) in enumerate(zip(frames, want)):
         exp = {k: w[k] for k in SLOT}
-        exp["flags"] &= ~(1 << FLAGS["table_full"])
+        exp["flags"] &= ~(1 << FLAGS["runs_full"])
         tb.compare(f.slot, exp, f"frame {i} slot")
         assert f.runs() == w["all_runs"], f"frame {i} runs: got {f.runs()} want {w['all_runs']}"
         assert f.lines == list(range(w["height"])), f"frame {i} line ends {f.lines}"

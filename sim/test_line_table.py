@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-"""line_table against the golden model: runs ({y, xa, xb}), n_runs and table_full of every frame, read
+"""line_table against the golden model: runs ({y, xa, xb}), n_runs, runs_full and y_f of every frame, read
 back through the read port, with the bank allocator and the descriptor handshake in the loop.
 
 frame_ctrl's events drive the module directly (one per cycle or with gaps; SOFs allocate a bank the
@@ -17,7 +17,7 @@ import simlib
 import stream_tb as tb
 from lirs.fixed.layout import FLAGS
 
-FULL = 1 << FLAGS["table_full"]
+FULL = 1 << FLAGS["runs_full"]
 
 
 def dense_shape(p):
@@ -39,7 +39,7 @@ async def check_frames(dut, rng, frames, idle=0.0, ready=0.5, hold=8):
         assert int(dut.next_bank.value) == bank, "banks must alternate"
         return bool(dut.next_free.value)
 
-    post = tb.PostSide(dut, rng, ("n_runs", "full"), ready=ready, hold=hold)
+    post = tb.PostSide(dut, rng, ("n_runs", "full", "y_f"), ready=ready, hold=hold)
     task = cocotb.start_soon(post.run())
     driver = tb.Events(dut, rng, tb.bank_wait(p, ready, hold), idle, can_open=can_open, alloc=True)
     await driver.run(evs, until=lambda: len(post.got) >= len(want))
@@ -47,8 +47,8 @@ async def check_frames(dut, rng, frames, idle=0.0, ready=0.5, hold=8):
     dut.desc_ready.value = 0
     assert len(post.got) == len(want), f"{len(post.got)} descriptors, model closed {len(want)} frames"
     for i, ((desc, runs), w) in enumerate(zip(post.got, want)):
-        tb.compare({"n_runs": desc["n_runs"], "full": desc["full"]},
-                   {"n_runs": w["n_runs"], "full": int(bool(w["flags"] & FULL))}, f"frame {i}")
+        tb.compare({"n_runs": desc["n_runs"], "full": desc["full"], "y_f": desc["y_f"]},
+                   {"n_runs": w["n_runs"], "full": int(bool(w["flags"] & FULL)), "y_f": w["y_f"]}, f"frame {i}")
         assert runs == w["runs"], f"frame {i} runs: got {runs} want {w['runs']}"
         assert desc["bank"] == i % 2
     return want
@@ -79,7 +79,8 @@ async def slow_post_side(dut):
 @cocotb.test(skip=dense_shape(tb.params()) is None)
 async def overflow(dut):
     """A frame with one run more than the table holds, between ordinary ones: the first MAX_RUNS runs
-    are stored, table_full is set. (Skipped where no frame holds MAX_RUNS + 1 runs.)"""
+    are stored, runs_full is set with the line of the first run left out. (Skipped where no frame holds
+    MAX_RUNS + 1 runs.)"""
     rng = tb.make_rng(dut, "overflow")
     p = tb.params()
     h, w = dense_shape(p)
@@ -88,7 +89,8 @@ async def overflow(dut):
     frames.insert(2, ([np.arange(w) % 2 == 0 for _ in range(h)], "eol"))
     want = await check_frames(dut, rng, frames)
     assert len(want[2]["all_runs"]) > p.MAX_RUNS and want[2]["n_runs"] == p.MAX_RUNS, "no overflow"
-    assert want[2]["flags"] & FULL, "table_full not set"
+    assert want[2]["flags"] & FULL, "runs_full not set"
+    assert want[2]["y_f"] == want[2]["all_runs"][p.MAX_RUNS][0]
 
 
 @cocotb.test()

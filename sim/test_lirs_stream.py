@@ -1,11 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-"""lirs_stream (frame_ctrl + moment_acc + line_table) against the golden model.
+"""lirs_stream (frame_ctrl + line_table) against the golden model.
 
 The testbench drives the video port (random idle cycles) and the register inputs, and plays the
 post-frame stage: it accepts descriptors under random backpressure, checks that a waiting descriptor
 holds still, reads the bank through its read port and releases it after a random time. Every
-descriptor field (frame id, flags, W_f, H_f, n_runs, the ten moments, bounding box, latched
-registers) and every stored run {y, xb, xa} must equal the model's; DROPPED and in_frame are
+descriptor field (frame id, flags, W_f, H_f, n_runs, the overflow line y_f, latched registers) and every stored run {y, xb, xa} must equal the model's; DROPPED and in_frame are
 checked after every beat segment; no beat but a SOF may ever wait, and a SOF no longer than the post
 side takes to free a bank (stream_tb.bank_wait).
 """
@@ -18,10 +17,8 @@ import simlib
 import stream_tb as tb
 from lirs.fixed.layout import FLAGS
 
-FIELDS = ("frame_id", "flags", "width", "height", "n_runs",
-          "m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
-          "xmin", "xmax", "ymin", "ymax")
-STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "table_full")
+FIELDS = ("frame_id", "flags", "width", "height", "n_runs", "y_f")
+STREAM_FLAGS = ("no_sof", "bad_line", "oversize", "truncated", "runs_full")
 
 
 async def run_scenario(dut, rng, plan, idle=0.3, ready=0.5, hold=8, small=(40, 24), segs=()):
@@ -80,7 +77,7 @@ async def every_fault(dut):
     plan += ["runs"] * can_overflow(p)
     rng.shuffle(plan)
     model, _ = await run_scenario(dut, rng, plan)
-    want = set(STREAM_FLAGS) - (set() if can_overflow(p) else {"table_full"})
+    want = set(STREAM_FLAGS) - (set() if can_overflow(p) else {"runs_full"})
     assert want <= seen_flags(model), seen_flags(model)
 
 
@@ -190,6 +187,6 @@ if simlib.level() == "full":
 
 @pytest.mark.parametrize("max_w,max_h,max_runs", PARAMS)
 def test_lirs_stream(max_w, max_h, max_runs):
-    simlib.run("lirs_stream", ["lirs_stream.v", "frame_ctrl.v", "moment_acc.v", "line_table.v", "sdp_ram.v",
+    simlib.run("lirs_stream", ["lirs_stream.v", "frame_ctrl.v", "line_table.v", "sdp_ram.v",
                               "lirs_check_params.v"],
                {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs}, test_module="test_lirs_stream")

@@ -22,7 +22,6 @@ CHECKS = [
     ("lirs_regs", "prf", False),
     ("lirs_regs", "cvr", False),
     ("lirs_stream", "bmc", False),
-    ("lirs_stream", "mom", False),
     ("lirs_stream", "cvr", False),
     ("lirs_stream", "bmc20", True),
     ("post_frame", "bmc_s", False),

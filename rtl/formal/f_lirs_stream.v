@@ -4,17 +4,15 @@
 // Port properties of lirs_stream (rtl/formal/lirs_stream.sby) at small parameters.
 //
 // Environment: the video master keeps a beat stable until it is taken; the post-frame side raises
-// desc_ready only while a descriptor is offered and it holds no bank, shifts the moments (desc_next)
-// only while one is offered and not in the cycle it takes it, and pulses rd_release only while it
-// holds a bank (the guarantees of post_frame). Everything else (configuration, read addresses, reset
+// desc_ready only while a descriptor is offered and it holds no bank, and pulses rd_release only while
+// it holds a bank (the guarantees of post_frame). Everything else (configuration, read addresses, reset
 // at any time after the first cycle) is free.
 //
 // Checked: tready is low only during reset and for a SOF beat while both banks are taken; descriptor
 // k is frame k (frame id), is held stable until taken and carries the registers latched at frame k's
 // SOF; there are never more descriptors than started frames, and a closed frame's descriptor is
 // valid at most SETTLE cycles after the last beat; every beat taken outside a frame counts in DROPPED
-// once, and a frame without geometry faults has exactly W_f x H_f beats and (F_MOMENTS, with
-// moment_acc kept) m00 = its part beats until its moments shift.
+// once, and a frame without geometry faults has exactly W_f x H_f beats.
 module f_lirs_stream #(
     parameter MAX_W    = 16,
     parameter MAX_H    = 16,
@@ -31,21 +29,18 @@ module f_lirs_stream #(
     input wire [7:0]                    cfg_threshold,
     input wire [15:0]                   cfg_frame_h,
     input wire                          desc_ready,
-    input wire                          desc_next,
     input wire [$clog2(MAX_RUNS+1)-1:0] rd_addr,
     input wire                          rd_release
 );
     localparam XW = $clog2(MAX_W);
     localparam YW = $clog2(MAX_H);
     localparam RW = $clog2(MAX_RUNS + 1);
-    localparam DW = 16 * 4 + RW + 1 + 2 * XW + 2 * YW;
+    localparam DW = 16 * 4 + RW + 1 + YW;
 
     wire                 tready, desc_valid, desc_bank, in_frame;
     wire [15:0]          desc_frame_id, desc_flags, desc_width, desc_height;
     wire [RW-1:0]        desc_n_runs;
-    wire [15:0]          limb;               // m00 until the first desc_next (one limb at these sizes)
-    wire [XW-1:0]        xmin, xmax;
-    wire [YW-1:0]        ymin, ymax;
+    wire [YW-1:0]        desc_y_f;
     wire [31:0]          dropped;
     wire                 sof_o, sof_bank;
     reg  [1:0]           f_pbusy;            // lirs_regs' page copy, one cycle here
@@ -59,19 +54,12 @@ module f_lirs_stream #(
         .sof_bank(sof_bank), .page_busy(f_pbusy), .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
-        .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_next(desc_next), .desc_limb(limb),
-        .desc_xmin(xmin), .desc_xmax(xmax), .desc_ymin(ymin), .desc_ymax(ymax),
+        .desc_height(desc_height), .desc_n_runs(desc_n_runs), .desc_y_f(desc_y_f),
         .rd_addr(rd_addr), .rd_data(rd_data),
         .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
     wire [DW-1:0] desc = {desc_bank, desc_frame_id, desc_flags, desc_width, desc_height, desc_n_runs,
-`ifdef F_MOMENTS
-                          xmin, xmax, ymin, ymax};
-`else
-                          {(DW - 65 - RW){1'b0}}};
-`endif
-    wire [XW+YW:0] m00 = limb[XW+YW:0];
+                          desc_y_f};
 
     reg f_past = 1'b0;
     always @(posedge clk) f_past <= 1'b1;
@@ -83,21 +71,19 @@ module f_lirs_stream #(
 
     // frames started, descriptors taken, banks released; the post-frame side holds a bank
     reg [15:0] f_sof, f_desc, f_rel;
-    reg        f_held, f_shifted;             // f_shifted: the offered descriptor's moments moved
+    reg        f_held;
     always @(posedge clk)
         if (rst) begin
             f_sof  <= 16'd0;
             f_desc <= 16'd0;
             f_rel  <= 16'd0;
             f_held <= 1'b0;
-            f_shifted <= 1'b0;
         end else begin
             f_sof  <= f_sof + {15'd0, sof};
             f_desc <= f_desc + {15'd0, d_take};
             f_rel  <= f_rel + {15'd0, rd_release};
             if (d_take) f_held <= 1'b1;
             else if (rd_release) f_held <= 1'b0;
-            f_shifted <= !d_take && (f_shifted || desc_next);
         end
     wire [15:0] f_banks   = f_sof - f_rel;         // banks taken by frames
     wire [15:0] f_pending = f_sof - f_desc;        // started frames without a descriptor taken
@@ -108,37 +94,25 @@ module f_lirs_stream #(
     always @(*) begin
         assume(!(desc_ready && (f_held || !desc_valid)));
         assume(!(rd_release && !f_held));
-        assume(!(desc_next && !(desc_valid && !desc_ready)));
     end
 
     // the beat taken one cycle ago, as seen by the framing in this cycle: taken outside a frame
     // (dropped) when it is no SOF and no frame is open now
-    reg       f_b, f_bsof, f_bpart;
-    reg [7:0] f_thr;
-    reg       f_pol;
+    reg       f_b, f_bsof;
     always @(posedge clk) begin
         f_b     <= beat && !rst;
         f_bsof  <= tuser;
-        f_bpart <= (tdata >= (tuser ? cfg_threshold : f_thr)) ^ (tuser ? cfg_ctrl[0] : f_pol);
-        if (sof) begin
-            f_thr <= cfg_threshold;
-            f_pol <= cfg_ctrl[0];
-        end
     end
     wire f_in = f_b && (f_bsof || in_frame);   // a pixel of frame f_sof - 1
 
-    // per bank (frame parity): beats and part beats of its frame
+    // per bank (frame parity): beats of its frame
     reg [31:0]   f_drop;
     reg [9:0]    f_cnt  [0:1];
-    reg [9:0]    f_part [0:1];
     wire         f_cur = f_sof[0] ^ 1'b1;
     always @(posedge clk) begin
         if (rst) f_drop <= 32'd0;
         else if (f_b && !f_in) f_drop <= f_drop + 32'd1;
-        if (f_in) begin
-            f_cnt[f_cur]  <= (f_bsof ? 10'd0 : f_cnt[f_cur]) + 10'd1;
-            f_part[f_cur] <= (f_bsof ? 10'd0 : f_part[f_cur]) + {9'd0, f_bpart};
-        end
+        if (f_in) f_cnt[f_cur] <= (f_bsof ? 10'd0 : f_cnt[f_cur]) + 10'd1;
         f_pbusy <= rst ? 2'b00 : {sof_o & sof_bank, sof_o & ~sof_bank};
     end
 
@@ -167,9 +141,6 @@ module f_lirs_stream #(
                 if ((desc_flags & GEOM) == 16'd0) begin
                     assert(desc_width <= MAX_W && desc_height <= MAX_H);
                     assert(f_area == f_cnt[f_desc[0]]);
-`ifdef F_MOMENTS
-                    if (!f_shifted) assert(m00 == f_part[f_desc[0]] && limb[15:XW+YW+1] == 0);
-`endif
                 end
             end
             // a closed frame's descriptor is not lost
@@ -179,10 +150,6 @@ module f_lirs_stream #(
     end
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready))
         assert(desc_valid && $stable(desc));
-`ifdef F_MOMENTS
-    always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(desc_valid && !desc_ready && !desc_next))
-        assert($stable(limb));
-`endif
 
     // reachability: each stream fault in a descriptor, a stalled SOF, back-to-back 1x1 frames,
     // a descriptor after a reset in the middle of a frame
@@ -200,8 +167,8 @@ module f_lirs_stream #(
         cover(desc_valid && desc_flags[`LIRS_FLAG_NO_SOF]);
         cover(desc_valid && desc_flags[`LIRS_FLAG_OVERSIZE]);
         cover(desc_valid && desc_flags[`LIRS_FLAG_TRUNCATED]);
-        cover(desc_valid && desc_flags[`LIRS_FLAG_TABLE_FULL]);
-        cover(desc_valid && desc_flags == 16'd0 && m00 == 0 && desc_width == 2 && desc_height == 2);
+        cover(desc_valid && desc_flags[`LIRS_FLAG_RUNS_FULL]);
+        cover(desc_valid && desc_flags == 16'd0 && desc_n_runs == 0 && desc_width == 2 && desc_height == 2);
         cover(tvalid && tuser && !tready);
         cover(f_b2b && d_take && f_desc == 16'd1);
         cover(f_rst_mid && d_take);

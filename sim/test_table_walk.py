@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 """table_walk against the machine's model of a pass (lirs.program.machine.walk_pass): every variable the
 walk leaves in the register file, limb for limb, for the lines and mirror centres the program computes on
-drawn and random parts, and for random DDA states far from any part."""
+drawn parts and on frames of several parts (the walk sees the whole table and picks the part's runs by
+their roots), and for random DDA states far from any part."""
 
 import os
 import random
@@ -13,7 +14,9 @@ from cocotb.triggers import RisingEdge, Timer
 
 import simlib
 import stream_tb as tb
+from lirs.fixed.cases import parts_frames
 from lirs.fixed.params import Params
+from lirs.fixed.parts import connect
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import ports
 from lirs.program.build import program
@@ -21,6 +24,7 @@ from lirs.program.machine import Machine, to_int, to_limbs, walk_pass
 from test_post_frame import make_frame, pass_bound
 
 SOURCES = ["../sim/tb_table_walk.v", "post/table_walk.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
+MULTI = 2                                # one frame in MULTI holds several parts
 CLOCK_NS = 10
 
 
@@ -28,34 +32,55 @@ def params():
     return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS")))
 
 
+def multi_frame(rng, fc, p):
+    """A FrameData of several parts (lirs.fixed.cases.parts_frames), MIN_BLOB 1."""
+    fds = []
+    for ev in parts_frames(rng.randrange(1 << 30), 1, p, max_size=min(p.MAX_W, p.MAX_H, 120)):
+        if ev[0] == "write":
+            fc.write(ev[1], 1 if ev[1] == "MIN_BLOB" else ev[2])
+        else:
+            fds += fc.feed(*ev[1:])
+    return fds[0]
+
+
 def passes(rng, p, count):
-    """(table, the walk's variables before the pass, overlap?): the lines of the program on drawn frames
-    (its own variables at each walk event), then random DDA states."""
+    """(table, roots, the part's root, its runs, the walk's variables before the pass, overlap?): the
+    lines of the program on drawn frames (its own variables at each walk event), then random DDA states."""
     fc, m = FrameCtrl(p), Machine(program())
     out = []
     while len(out) < count:
-        fd = make_frame(rng, fc, p, rng.choice(["plate", "blob", "centrosymmetric", "no_split"]), rng.choice([12, 40, 100]))
-        table = fd.table(p.MAX_RUNS)
+        if rng.randrange(MULTI):
+            kind = rng.choice(["plate", "blob", "centrosymmetric", "no_split"])
+            fd = make_frame(rng, fc, p, kind, rng.choice([12, 40, 100]))
+        else:
+            fd = multi_frame(rng, fc, p)
+        table = tuple(r[:p.MAX_RUNS] for r in fd.runs)
         if not len(table[0]) or len(fd.runs[0]) > p.MAX_RUNS:
             continue
+        roots = connect(table)
+        index = {run: k for k, run in enumerate(zip(*(t.tolist() for t in table)))}
         seen = []
-        m.step_hook = lambda ev: seen.append(({n: m.variable(n) for n in ports.WALK_VARS}, ev == "walk_overlap"))
+        m.step_hook = lambda ev: seen.append((m.table, {n: m.variable(n) for n in ports.WALK_VARS},
+                                              ev == "walk_overlap"))
         m.run_frame(fd, p)
-        for v, ov in seen:
-            out.append((table, v, ov))
-            w = dict(v)                                   # the same table with a random line state
+        for part, v, ov in seen:
+            root = int(roots[index[tuple(int(t[0]) for t in part)]])
+            out.append((table, roots, root, part, v, ov))
+            w = dict(v)                                   # the same part with a random line state
             w.update(walk_d=rng.randrange(1, 1 << 40), walk_qc=rng.randrange(-(1 << 20), 1 << 20))
             w.update(walk_rc=rng.randrange(w["walk_d"]), walk_r=rng.randrange(w["walk_d"]),
                      walk_q=rng.randrange(-(1 << 32), 1 << 32))
-            out.append((table, w, ov))
+            out.append((table, roots, root, part, w, ov))
     return out[:count]
 
 
-async def run_pass(dut, p, table, v, ov):
+async def run_pass(dut, p, table, roots, root, v, ov):
     y, a, b = table
     tram = dut.table_ram.inf.mem
     for i in range(len(y)):
         tram[i].value = (int(y[i]) << (2 * p.XW)) | (int(b[i]) << p.XW) | int(a[i])
+        dut.root_ram.inf.mem[i].value = int(roots[i])
+    dut.part_root.value = root
     prog = program()
     for name in ports.WALK_VARS:
         loc = prog.symbols[name]
@@ -91,10 +116,10 @@ async def passes_equal_the_model(dut):
     for _ in range(3):
         await RisingEdge(dut.clk)
     dut.rst.value = 0
-    count = 16 if simlib.level() == "quick" else 200
-    for k, (table, v, ov) in enumerate(passes(rng, p, count)):
-        want = walk_pass(table, v, ov)
-        got = await run_pass(dut, p, table, v, ov)
+    count = 24 if simlib.level() == "quick" else 200
+    for k, (table, roots, root, part, v, ov) in enumerate(passes(rng, p, count)):
+        want = walk_pass(part, v, ov)
+        got = await run_pass(dut, p, table, roots, root, v, ov)
         assert got == want, f"pass {k}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
     dut._log.info(f"{count} passes equal the model")
 

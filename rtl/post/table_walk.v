@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
-// table_walk (SPEC 4.5): one pass over a frame's line table, on the post-frame engine's register file
-// (the engine waits meanwhile and lends it both read ports and its write port).
+// table_walk (SPEC 4.5): one pass over a part's runs in the frame's line table, on the post-frame
+// engine's register file (the engine waits meanwhile and lends it both read ports and its write port).
+// The part is the runs whose root (part_label's lookup, beside each run read) is part_root, its first
+// run: a pass starts there and skips the other parts' runs.
 //
 // A pass splits the runs by one candidate line. The runs come in stream order (rows ascending); the
 // DDA of the line, q = floor(K_y / D), r = K_y - q D in the variables walk_q and walk_r, starts at the
@@ -16,21 +18,24 @@
 // Every addition is limb-serial, a limb a cycle: read (ports A and B), add four cycles on, write the
 // cycle after. The sums' additions follow each other directly; the DDA's, whose results the walk uses,
 // and one on the variable just written wait until the additions before them are done.
-module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done, rf_ra, rf_rb, rf_da, rf_db,
-                   rf_we, rf_wa, rf_wd);
+module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd_data, rd_root, done, rf_ra,
+                   rf_rb, rf_da, rf_db, rf_we, rf_wa, rf_wd);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
 `include "lirs_widths.vh"
 `include "post_ports.vh"
+    localparam AW = $clog2(MAX_RUNS);              // a run's address
 
     input  wire               clk;
     input  wire               rst;
     input  wire               start;               // a pass (the engine waits for done)
     input  wire               with_overlap;
     input  wire [RW-1:0]      n_runs;
-    output wire [RW-1:0]      rd_addr;             // line table: {y, xb, xa} two cycles after the address
-    input  wire [YW+2*XW-1:0] rd_data;
+    input  wire [AW-1:0]      part_root;
+    output wire [RW-1:0]      rd_addr;             // line table: {y, xb, xa} two cycles after the address,
+    input  wire [YW+2*XW-1:0] rd_data;             //   and the run's root beside it
+    input  wire [AW-1:0]      rd_root;
     output reg                done;                // the pass is complete (and after a reset)
     output reg  [9:0]         rf_ra, rf_rb;        // register file: data two cycles after the address
     input  wire [15:0]        rf_da, rf_db;
@@ -234,7 +239,17 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
     // the run read, registered here once more (three cycles after the address): the bank multiplexer
     // behind the block RAMs gets a clock of its own
     reg  [YW+2*XW-1:0] rd_q;
-    always @(posedge clk) rd_q <= rd_data;
+    reg  [AW-1:0]      rt_q;
+    always @(posedge clk) {rd_q, rt_q} <= {rd_data, rd_root};
+    wire               other = rt_q != part_root;   // the run read belongs to another part
+    wire [RW-1:0]      first;                       // part_root as a run index (RW is AW or AW + 1)
+    generate
+        if (RW > AW) begin : idx_msb
+            assign first = {1'b0, part_root};
+        end else begin : idx_same
+            assign first = part_root;
+        end
+    endgenerate
 
     // q (three limbs) held to [-1, 2^XW]
     reg  signed [CW-1:0] res_q;                    // the result as a q (three limbs), held to [-1, 2^XW]
@@ -251,7 +266,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
             W_IDLE: if (start) begin
                 done   <= 1'b0;
                 ov     <= with_overlap;
-                pa     <= {RW{1'b0}};
+                pa     <= first;                            // the part's first run
                 pb     <= {1'b0, n_runs};
                 pbm    <= n_runs - 1'b1;
                 b_v    <= 1'b0;
@@ -286,7 +301,10 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
             end
             W_AREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
             else if (a_end) st <= W_FINISH;
-            else begin
+            else if (other) begin
+                pa <= pa + 1'b1;
+                read_run(1'b0);
+            end else begin
                 {ay, axb, axa} <= rd_q;
                 pa   <= pa + 1'b1;
                 step <= 3'd0;
@@ -388,7 +406,15 @@ module table_walk (clk, rst, start, with_overlap, n_runs, rd_addr, rd_data, done
                 end
             end
             W_BREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
-            else begin
+            else if (other) begin                   // the next B run, or none left: the next A run
+                pb  <= pb - 1'b1;
+                pbm <= pbm - 1'b1;
+                read_run(pb != {{RW{1'b0}}, 1'b1});
+                if (pb == {{RW{1'b0}}, 1'b1}) begin
+                    cmp_n <= 2'd0;
+                    st    <= W_AREAD;
+                end
+            end else begin
                 by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_q[2*XW +: YW]});
                 bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[XW +: XW]});
                 bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[0 +: XW]});

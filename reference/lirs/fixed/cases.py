@@ -95,9 +95,9 @@ def parts_frames(seed, count, params=None, max_size=160):
     rng = np.random.default_rng(seed)
     events = []
     for _ in range(count):
-        w, h = (int(v) for v in rng.integers(24, max_size + 1, 2))
+        w, h = (int(v) for v in rng.integers(min(24, max_size), max_size + 1, 2))
         mask = np.zeros((h, w), bool)
-        for _ in range(int(rng.integers(0, params.MAX_PARTS + 2))):
+        for _ in range(int(rng.integers(0, params.MAX_PARTS + 2)) if min(w, h) >= 10 else 0):
             pw, ph = int(rng.integers(4, w // 2)), int(rng.integers(4, h // 2))
             x, y = int(rng.integers(0, w - pw + 1)), int(rng.integers(0, h - ph + 1))
             mask[y:y + ph, x:x + pw] |= random_part(rng, pw, ph)

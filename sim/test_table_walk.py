@@ -2,7 +2,8 @@
 """table_walk against the machine's model of a pass (lirs.program.machine.walk_pass): every variable the
 walk leaves in the register file, limb for limb, for the lines and mirror centres the program computes on
 drawn parts and on frames of several parts (the walk sees the whole table and picks the part's runs by
-their roots), and for random DDA states far from any part."""
+their roots), and for random DDA states far from any part; and its moments pass (take_part) against
+machine.part_fields on every part of those frames."""
 
 import os
 import random
@@ -20,7 +21,8 @@ from lirs.fixed.parts import connect
 from lirs.fixed.stream import FrameCtrl
 from lirs.program import ports
 from lirs.program.build import program
-from lirs.program.machine import Machine, to_int, to_limbs, walk_pass
+from lirs.fixed.parts import part_label
+from lirs.program.machine import Machine, part_fields, to_int, to_limbs, walk_pass
 from test_post_frame import make_frame, pass_bound
 
 SOURCES = ["../sim/tb_table_walk.v", "post/table_walk.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
@@ -74,7 +76,8 @@ def passes(rng, p, count):
     return out[:count]
 
 
-async def run_pass(dut, p, table, roots, root, v, ov):
+async def run_pass(dut, p, table, roots, root, v, ov, moments=False):
+    """One pass over the part of `root` in the table, from the variables v; the variables after it."""
     y, a, b = table
     tram = dut.table_ram.inf.mem
     for i in range(len(y)):
@@ -82,13 +85,14 @@ async def run_pass(dut, p, table, roots, root, v, ov):
         dut.root_ram.inf.mem[i].value = int(roots[i])
     dut.part_root.value = root
     prog = program()
-    for name in ports.WALK_VARS:
+    for name in v:
         loc = prog.symbols[name]
         for k, limb in enumerate(to_limbs(v[name], loc.limbs)):
             dut.regs_a.inf.mem[loc.addr + k].value = limb
             dut.regs_b.inf.mem[loc.addr + k].value = limb
     dut.n_runs.value = len(y)
     dut.with_overlap.value = int(ov)
+    dut.moments.value = int(moments)
     dut.start.value = 1
     await RisingEdge(dut.clk)
     dut.start.value = 0
@@ -100,7 +104,7 @@ async def run_pass(dut, p, table, roots, root, v, ov):
     else:
         raise AssertionError(f"no end within {bound} cycles")
     got = {}
-    for name in ports.WALK_VARS:
+    for name in v:
         loc = prog.symbols[name]
         got[name] = to_int([int(dut.regs_a.inf.mem[loc.addr + k].value) for k in range(loc.limbs)], loc.ty.signed)
     return got
@@ -122,6 +126,39 @@ async def passes_equal_the_model(dut):
         got = await run_pass(dut, p, table, roots, root, v, ov)
         assert got == want, f"pass {k}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
     dut._log.info(f"{count} passes equal the model")
+
+
+@cocotb.test()
+async def moments_equal_the_model(dut):
+    """take_part's pass: the moments (m20 and m21 six times over), box and run count of every part of
+    frames of several parts and of drawn ones, added to zeros."""
+    p = params()
+    rng = random.Random(tb.seed(dut, "moments_equal_the_model"))
+    Clock(dut.clk, CLOCK_NS, unit="ns").start()
+    dut.start.value = 0
+    dut.rst.value = 1
+    for _ in range(3):
+        await RisingEdge(dut.clk)
+    dut.rst.value = 0
+    fc, parts = FrameCtrl(p), 0
+    names = [n for n in ports.PART_VARS if n != "cut"]
+    for _ in range(6 if simlib.level() == "quick" else 60):
+        fd = multi_frame(rng, fc, p) if rng.randrange(MULTI) else make_frame(rng, fc, p, "blob", 100)
+        table = tuple(r[:p.MAX_RUNS] for r in fd.runs)
+        if not len(table[0]):
+            continue
+        roots = connect(table)
+        index = {run: k for k, run in enumerate(zip(*(t.tolist() for t in table)))}
+        for pd in part_label(fd, p):
+            if not pd.count:
+                continue
+            root = int(roots[index[tuple(int(t[0]) for t in pd.runs)]])
+            got = await run_pass(dut, p, table, roots, root, dict.fromkeys(names, 0), False, moments=True)
+            want = {n: part_fields(pd)[n] for n in names}
+            assert got == want, f"part {parts}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
+            parts += 1
+    assert parts >= 6
+    dut._log.info(f"{parts} parts' moments equal the model")
 
 
 def configs():

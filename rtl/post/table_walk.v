@@ -15,11 +15,18 @@
 // rows and intervals then ascend on both sides, and merging the two sorted lists adds the length of
 // every common part to overlap (the mirror count of SPEC 4.5).
 //
+// A moments pass (take_part, SPEC 4.0) adds per run [a, b] on line y, n = b - a + 1, F(t) = t (t + 1) / 2:
+//     N += n, m10 += (a + b) n / 2, m01 += y n, m20x6 += 2 (F(b) (2b + 1) - F(a - 1) (2a - 1)) (= 6 s2),
+//     m11 += y s1, m02 += y^2 n, m30 += F(b)^2 - F(a - 1)^2, m21x6 += y 6 s2, m12 += y^2 s1, m03 += y^3 n,
+// every term a sum of 16 x 16-bit products on one multiplier (a fixed schedule, mom_step), assembled in
+// one register and added as one operation; then the part's box and run count. The program divides
+// m20x6 and m21x6 by 6.
+//
 // Every addition is limb-serial, a limb a cycle: read (ports A and B), add four cycles on, write the
 // cycle after. The sums' additions follow each other directly; the DDA's, whose results the walk uses,
 // and one on the variable just written wait until the additions before them are done.
-module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd_data, rd_root, done, rf_ra,
-                   rf_rb, rf_da, rf_db, rf_we, rf_wa, rf_wd);
+module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd_addr, rd_data, rd_root, done,
+                   rf_ra, rf_rb, rf_da, rf_db, rf_we, rf_wa, rf_wd);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
@@ -31,6 +38,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
     input  wire               rst;
     input  wire               start;               // a pass (the engine waits for done)
     input  wire               with_overlap;
+    input  wire               moments;             // a moments pass (with_overlap is then ignored)
     input  wire [RW-1:0]      n_runs;
     input  wire [AW-1:0]      part_root;
     output wire [RW-1:0]      rd_addr;             // line table: {y, xb, xa} two cycles after the address,
@@ -53,7 +61,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
     // its number (o_id); the next cycle decodes it.
     localparam [3:0] OP_LOAD_Q = 4'd0, OP_LOAD_R = 4'd1, OP_LOAD_CX2 = 4'd2, OP_LOAD_CY2 = 4'd3,
                      OP_R_RC = 4'd4, OP_R_D = 4'd5, OP_Q_QC = 4'd6, OP_NP = 4'd7, OP_XP2 = 4'd8, OP_YP = 4'd9,
-                     OP_NZ = 4'd10, OP_XZ = 4'd11, OP_YZ = 4'd12, OP_OVERLAP = 4'd13;
+                     OP_NZ = 4'd10, OP_XZ = 4'd11, OP_YZ = 4'd12, OP_OVERLAP = 4'd13, OP_GEN = 4'd14;
     reg         o_go;
     reg  [3:0]  o_id;
     localparam [2:0] QL = V_WALK_Q_LIMBS, RL = V_WALK_R_LIMBS, DL = V_WALK_D_LIMBS, CL = V_WALK_RC_LIMBS,
@@ -61,7 +69,10 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
                      NZL = V_NZ_LIMBS, XZL = V_XZ_LIMBS, YZL = V_YZ_LIMBS, OVL = V_OVERLAP_LIMBS;
     reg  [9:0]  u_x, u_y;                          // the operation being issued
     reg  [2:0]  u_n, u_ny, u_i;
-    reg  [31:0] u_k;
+    reg  [31:0] u_k, u_kh;                         // K, and its limbs 2 and 3 (OP_GEN only)
+    reg  [9:0]  g_x;                               // OP_GEN: K to g_n limbs at g_x
+    reg  [2:0]  g_n;
+    reg  [63:0] g_k;
     reg         u_reg, u_sub, u_c0, u_ysg, u_wr, u_busy;
     always @(posedge clk) begin                    // the addresses registered: the data comes three cycles
         rf_ra <= u_x + {7'd0, u_i};                //   after the limb's issue
@@ -99,7 +110,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
             if (o_go) begin
                 u_i    <= 3'd0;
                 u_busy <= 1'b1;
-                {u_reg, u_sub, u_c0, u_ysg, u_wr, u_y, u_ny, u_k} <= {4'b0000, 1'b1, 10'd0, 3'd1, 32'd0};
+                {u_reg, u_sub, u_c0, u_ysg, u_wr, u_y, u_ny, u_k, u_kh} <= {4'b0000, 1'b1, 10'd0, 3'd1, 64'd0};
                 case (o_id)
                     OP_LOAD_Q:   {u_x, u_n, u_wr} <= {V_WALK_Q[9:0], QL, 1'b0};
                     OP_LOAD_R:   {u_x, u_n, u_wr} <= {V_WALK_R[9:0], RL, 1'b0};
@@ -116,6 +127,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
                     OP_NZ:       {u_x, u_n, u_k} <= {V_NZ[9:0], NZL, 32'd1};
                     OP_XZ:       {u_x, u_n, u_k} <= {V_XZ[9:0], XZL, {{(32 - CW){1'b0}}, qcl}};
                     OP_YZ:       {u_x, u_n, u_k} <= {V_YZ[9:0], YZL, {{(32 - YW){1'b0}}, ay}};
+                    OP_GEN:      {u_x, u_n, u_kh, u_k} <= {g_x, g_n, g_k};
                     default:     {u_x, u_n, u_k} <= {V_OVERLAP[9:0], OVL, {{(31 - CW){1'b0}}, c_len}};
                 endcase
             end else if (u_busy) begin
@@ -154,7 +166,8 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
         l_i[1]  <= l_i[0];
         l_i[2]  <= l_i[1];
         l_i[3]  <= l_i[2];
-        l_k[0]  <= (u_i == 3'd0) ? u_k[15:0] : (u_i == 3'd1) ? u_k[31:16] : 16'd0;
+        l_k[0]  <= (u_i == 3'd0) ? u_k[15:0] : (u_i == 3'd1) ? u_k[31:16] : (u_i == 3'd2) ? u_kh[15:0] :
+                   (u_i == 3'd3) ? u_kh[31:16] : 16'd0;
         l_k[1]  <= l_k[0];
         l_k[2]  <= l_k[1];
         l_k[3]  <= l_k[2];
@@ -168,7 +181,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
 
     // ---------------------------------------------------------------- the pass
     localparam [3:0] W_IDLE = 4'd0, W_INIT = 4'd1, W_AREAD = 4'd2, W_DDA = 4'd3, W_SPLIT = 4'd4, W_ACC = 4'd5,
-                     W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8;
+                     W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8, W_MOM = 4'd9, W_BOX = 4'd10;
     reg  [3:0]  st;
     reg  [2:0]  step;                              // the operation within a state
     reg  [1:0]  wait_n;
@@ -202,7 +215,10 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
     reg           z;
     reg  [XW:0]   m_s, m_n;
     wire [31:0]   px, py;
-    mult16 u_mx (.clk(clk), .a({{(15 - XW){1'b0}}, m_s}), .b({{(15 - XW){1'b0}}, m_n}), .p(px));
+    wire [15:0]   mom_a, mom_b;                    // the moments pass's operands
+    wire          in_mom = (st == W_MOM);
+    mult16 u_mx (.clk(clk), .a(in_mom ? mom_a : {{(15 - XW){1'b0}}, m_s}),
+                 .b(in_mom ? mom_b : {{(15 - XW){1'b0}}, m_n}), .p(px));
     mult16 u_my (.clk(clk), .a({{(16 - YW){1'b0}}, ay}), .b({{(15 - XW){1'b0}}, m_n}), .p(py));
     // merge, from registers compared the cycle before: B on A's row, B ending before A (it leaves), the
     // common part's length
@@ -220,6 +236,127 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
         c_add    <= b_same && !c_len[CW] && c_len != 0;
     end
 
+    // ---------------------------------------------------------------- the moments pass
+    // the run's values (a' = a - 1, 0 for a = 0: F(a - 1) = F(a') (2a - 1) = 0 then), and per run the terms
+    // s1 = (a + b) n / 2, y^2, y^3, F(b), F(a'), 6 s2 = 2 (F(b) (2b + 1) - F(a') (2a' + 1)), assembled in acc
+    reg           mo;                              // the pass is a moments pass
+    reg  [6:0]    ms;                              // W_MOM: the schedule's step
+    reg  [XW:0]   mn, mu, mb1, ma1;                // n, a + b, b + 1, a' + 1
+    reg  [XW-1:0] ma0;                             // a'
+    reg  [XW+1:0] mb2, ma2;                        // 2b + 1, 2a' + 1
+    reg  [47:0]   r_s1, r_y2, r_y3, r_fb, r_fa, r_k6;
+    reg  [63:0]   acc;
+    reg  [XW-1:0] bx_min, bx_max;                  // the part's box and run count
+    reg  [YW-1:0] by_min, by_max;
+    reg  [RW-1:0] b_runs;
+    // one step: operands A and B (codes below), what the product does two cycles later (dst, at a shift
+    // sh of 0, 16, 17 or 32 bits), and what the step itself does with acc (iss)
+    localparam [3:0] D_S1 = 4'd1, D_Y2 = 4'd2, D_FB = 4'd3, D_FA = 4'd4, D_SET = 4'd5, D_ADD = 4'd6, D_SUB = 4'd7;
+    localparam [3:0] I_Y3 = 4'd1, I_K6 = 4'd2, I_N = 4'd3, I_M10 = 4'd4, I_M20 = 4'd5, I_M01 = 4'd6,
+                     I_M11 = 4'd7, I_M02 = 4'd8, I_M12 = 4'd9, I_M03 = 4'd10, I_M21 = 4'd11, I_M30 = 4'd12;
+    localparam [6:0] MOM_END = 7'd65;
+    function [18:0] mom_step(input [6:0] k);       // {a (5), b (4), dst (4), sh (2), iss (4)}
+        case (k)
+            7'd0:  mom_step = {5'd1,  4'd1,  D_S1,  2'd0, 4'd0};      // (a + b) n
+            7'd1:  mom_step = {5'd2,  4'd2,  D_Y2,  2'd0, 4'd0};      // y y
+            7'd2:  mom_step = {5'd3,  4'd3,  D_FB,  2'd0, 4'd0};      // b (b + 1)
+            7'd3:  mom_step = {5'd4,  4'd4,  D_FA,  2'd0, 4'd0};      // a' (a' + 1)
+            7'd4:  mom_step = {5'd5,  4'd2,  D_SET, 2'd0, 4'd0};      // y^3 = y^2 y
+            7'd5:  mom_step = {5'd6,  4'd2,  D_ADD, 2'd1, 4'd0};
+            7'd6:  mom_step = {5'd7,  4'd5,  D_SET, 2'd0, 4'd0};      // F(b) (2b + 1) - F(a') (2a' + 1)
+            7'd7:  mom_step = {5'd8,  4'd5,  D_ADD, 2'd1, 4'd0};
+            7'd8:  mom_step = {5'd9,  4'd6,  D_SUB, 2'd0, I_Y3};
+            7'd9:  mom_step = {5'd10, 4'd6,  D_SUB, 2'd1, 4'd0};
+            7'd10: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_N};
+            7'd12: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_K6};
+            7'd16: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M10};
+            7'd22: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M20};
+            7'd24: mom_step = {5'd2,  4'd1,  D_SET, 2'd0, 4'd0};      // y n
+            7'd28: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M01};
+            7'd30: mom_step = {5'd11, 4'd2,  D_SET, 2'd0, 4'd0};      // y s1
+            7'd31: mom_step = {5'd12, 4'd2,  D_ADD, 2'd1, 4'd0};
+            7'd34: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M11};
+            7'd36: mom_step = {5'd5,  4'd1,  D_SET, 2'd0, 4'd0};      // y^2 n
+            7'd37: mom_step = {5'd6,  4'd1,  D_ADD, 2'd1, 4'd0};
+            7'd40: mom_step = {5'd5,  4'd11, D_SET, 2'd0, I_M02};     // y^2 s1
+            7'd41: mom_step = {5'd5,  4'd12, D_ADD, 2'd1, 4'd0};
+            7'd42: mom_step = {5'd6,  4'd11, D_ADD, 2'd1, 4'd0};
+            7'd43: mom_step = {5'd6,  4'd12, D_ADD, 2'd3, 4'd0};
+            7'd46: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M12};
+            7'd47: mom_step = {5'd16, 4'd1,  D_SET, 2'd0, 4'd0};      // y^3 n
+            7'd48: mom_step = {5'd17, 4'd1,  D_ADD, 2'd1, 4'd0};
+            7'd49: mom_step = {5'd18, 4'd1,  D_ADD, 2'd3, 4'd0};
+            7'd52: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M03};
+            7'd53: mom_step = {5'd13, 4'd2,  D_SET, 2'd0, 4'd0};      // y 6 s2
+            7'd54: mom_step = {5'd14, 4'd2,  D_ADD, 2'd1, 4'd0};
+            7'd55: mom_step = {5'd15, 4'd2,  D_ADD, 2'd3, 4'd0};
+            7'd56: mom_step = {5'd7,  4'd7,  D_SET, 2'd0, 4'd0};      // F(b)^2 - F(a')^2
+            7'd57: mom_step = {5'd7,  4'd8,  D_ADD, 2'd2, 4'd0};
+            7'd58: mom_step = {5'd8,  4'd8,  D_ADD, 2'd3, I_M21};
+            7'd59: mom_step = {5'd9,  4'd9,  D_SUB, 2'd0, 4'd0};
+            7'd60: mom_step = {5'd9,  4'd10, D_SUB, 2'd2, 4'd0};
+            7'd61: mom_step = {5'd10, 4'd10, D_SUB, 2'd3, 4'd0};
+            7'd64: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M30};
+            default: mom_step = 19'd0;
+        endcase
+    endfunction
+    wire [18:0] cur = in_mom ? mom_step(ms) : 19'd0;
+    wire [4:0]  c_a = cur[18:14];
+    wire [3:0]  c_b = cur[13:10];
+    wire [3:0]  c_iss = cur[3:0];
+    function [15:0] limb(input [47:0] v, input [1:0] i);
+        limb = v[16 * i +: 16];
+    endfunction
+    assign mom_a = (c_a == 5'd1) ? {{(15 - XW){1'b0}}, mu} : (c_a == 5'd2) ? {{(16 - YW){1'b0}}, ay} :
+                   (c_a == 5'd3) ? {{(16 - XW){1'b0}}, axb} : (c_a == 5'd4) ? {{(16 - XW){1'b0}}, ma0} :
+                   (c_a == 5'd5) ? limb(r_y2, 2'd0) : (c_a == 5'd6) ? limb(r_y2, 2'd1) :
+                   (c_a == 5'd7) ? limb(r_fb, 2'd0) : (c_a == 5'd8) ? limb(r_fb, 2'd1) :
+                   (c_a == 5'd9) ? limb(r_fa, 2'd0) : (c_a == 5'd10) ? limb(r_fa, 2'd1) :
+                   (c_a == 5'd11) ? limb(r_s1, 2'd0) : (c_a == 5'd12) ? limb(r_s1, 2'd1) :
+                   (c_a == 5'd13) ? limb(r_k6, 2'd0) : (c_a == 5'd14) ? limb(r_k6, 2'd1) :
+                   (c_a == 5'd15) ? limb(r_k6, 2'd2) : (c_a == 5'd16) ? limb(r_y3, 2'd0) :
+                   (c_a == 5'd17) ? limb(r_y3, 2'd1) : (c_a == 5'd18) ? limb(r_y3, 2'd2) : 16'd0;
+    assign mom_b = (c_b == 4'd1) ? {{(15 - XW){1'b0}}, mn} : (c_b == 4'd2) ? {{(16 - YW){1'b0}}, ay} :
+                   (c_b == 4'd3) ? {{(15 - XW){1'b0}}, mb1} : (c_b == 4'd4) ? {{(15 - XW){1'b0}}, ma1} :
+                   (c_b == 4'd5) ? {{(14 - XW){1'b0}}, mb2} : (c_b == 4'd6) ? {{(14 - XW){1'b0}}, ma2} :
+                   (c_b == 4'd7) ? limb(r_fb, 2'd0) : (c_b == 4'd8) ? limb(r_fb, 2'd1) :
+                   (c_b == 4'd9) ? limb(r_fa, 2'd0) : (c_b == 4'd10) ? limb(r_fa, 2'd1) :
+                   (c_b == 4'd11) ? limb(r_s1, 2'd0) : (c_b == 4'd12) ? limb(r_s1, 2'd1) : 16'd0;
+    // the product's action, two cycles on (mult16's registers)
+    reg  [5:0]  t1, t2;                            // {dst, sh}
+    wire [1:0]  t_sh = t2[1:0];
+    wire [63:0] sp = {32'd0, px} << ((t_sh == 2'd0) ? 0 : (t_sh == 2'd1) ? 16 : (t_sh == 2'd2) ? 17 : 32);
+    always @(posedge clk) begin
+        {t2, t1} <= {t1, cur[9:4]};
+        case (t2[5:2])
+            D_S1:  r_s1 <= {17'd0, px[31:1]};
+            D_Y2:  r_y2 <= {16'd0, px};
+            D_FB:  r_fb <= {17'd0, px[31:1]};
+            D_FA:  r_fa <= {17'd0, px[31:1]};
+            D_SET: acc  <= sp;
+            D_ADD: acc  <= acc + sp;
+            D_SUB: acc  <= acc - sp;
+            default: ;
+        endcase
+        if (c_iss == I_Y3) r_y3 <= acc[47:0];
+        if (c_iss == I_K6) r_k6 <= {acc[46:0], 1'b0};
+    end
+    // the operation of a step: the moment, its limbs and K
+    function [76:0] mom_op(input [3:0] iss);       // {address, limbs, K}
+        case (iss)
+            I_N:     mom_op = {V_N[9:0], V_N_LIMBS[2:0], {{(63 - XW){1'b0}}, mn}};
+            I_M10:   mom_op = {V_M10[9:0], V_M10_LIMBS[2:0], 16'd0, r_s1};
+            I_M20:   mom_op = {V_M20X6[9:0], V_M20X6_LIMBS[2:0], 16'd0, r_k6};
+            I_M01:   mom_op = {V_M01[9:0], V_M01_LIMBS[2:0], acc};
+            I_M11:   mom_op = {V_M11[9:0], V_M11_LIMBS[2:0], acc};
+            I_M02:   mom_op = {V_M02[9:0], V_M02_LIMBS[2:0], acc};
+            I_M12:   mom_op = {V_M12[9:0], V_M12_LIMBS[2:0], acc};
+            I_M03:   mom_op = {V_M03[9:0], V_M03_LIMBS[2:0], acc};
+            I_M21:   mom_op = {V_M21X6[9:0], V_M21X6_LIMBS[2:0], acc};
+            default: mom_op = {V_M30[9:0], V_M30_LIMBS[2:0], acc};
+        endcase
+    endfunction
+
     // the operation a state issues (o_id follows the state every cycle; o_go says when)
     function [3:0] op_of(input [3:0] st_, input [2:0] step_);
         case (st_)
@@ -227,6 +364,7 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
                              (step_ == 3'd2) ? OP_LOAD_CX2 : OP_LOAD_CY2;
             W_DDA:   op_of = (step_ == 3'd0) ? OP_R_RC : (step_ == 3'd2) ? OP_R_D : OP_Q_QC;
             W_ACC:   op_of = OP_NP + {1'b0, step_};
+            W_MOM, W_BOX: op_of = OP_GEN;
             default: op_of = OP_OVERLAP;
         endcase
     endfunction
@@ -273,7 +411,10 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
                 cmp_n  <= 2'd0;
                 d_init <= 1'b0;
                 step   <= 3'd0;
-                st     <= W_INIT;
+                mo     <= moments;
+                b_runs <= {RW{1'b0}};
+                if (moments) read_run(1'b0);
+                st     <= moments ? W_AREAD : W_INIT;
             end
             // the DDA's q and r of the first row, and the mirror centre: loads, one after the other
             W_INIT: if (can_issue) begin
@@ -300,15 +441,54 @@ module table_walk (clk, rst, start, with_overlap, n_runs, part_root, rd_addr, rd
                 endcase
             end
             W_AREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
-            else if (a_end) st <= W_FINISH;
-            else if (other) begin
+            else if (a_end) begin
+                step <= 3'd0;
+                st   <= mo ? W_BOX : W_FINISH;
+            end else if (other) begin
                 pa <= pa + 1'b1;
                 read_run(1'b0);
             end else begin
                 {ay, axb, axa} <= rd_q;
                 pa   <= pa + 1'b1;
                 step <= 3'd0;
-                st   <= W_DDA;
+                st   <= mo ? W_MOM : W_DDA;
+                // the moments pass: the run's values and the box
+                mn  <= {1'b0, rd_q[XW +: XW]} - {1'b0, rd_q[0 +: XW]} + 1'b1;
+                mu  <= {1'b0, rd_q[XW +: XW]} + {1'b0, rd_q[0 +: XW]};
+                mb1 <= {1'b0, rd_q[XW +: XW]} + 1'b1;
+                mb2 <= {rd_q[XW +: XW], 1'b0} + 1'b1;
+                ma0 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {XW{1'b0}} : rd_q[0 +: XW] - 1'b1;
+                ma1 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{XW{1'b0}}, 1'b1} : {1'b0, rd_q[0 +: XW]};
+                ma2 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{(XW + 1){1'b0}}, 1'b1} : {rd_q[0 +: XW], 1'b0} - 1'b1;
+                ms  <= 7'd0;
+                if (b_runs == {RW{1'b0}} || rd_q[0 +: XW] < bx_min) bx_min <= rd_q[0 +: XW];
+                if (b_runs == {RW{1'b0}} || rd_q[XW +: XW] > bx_max) bx_max <= rd_q[XW +: XW];
+                if (b_runs == {RW{1'b0}}) by_min <= rd_q[2 * XW +: YW];
+                by_max <= rd_q[2 * XW +: YW];
+                b_runs <= b_runs + 1'b1;
+            end
+            // the run's moments on the fixed schedule; each term one operation on its moment
+            W_MOM: begin
+                ms <= ms + 1'b1;
+                if (c_iss >= I_N) begin
+                    o_go <= 1'b1;   // OP_GEN
+                    {g_x, g_n, g_k} <= mom_op(c_iss);
+                end
+                if (ms == MOM_END) read_run(1'b0);
+                if (ms == MOM_END) st <= W_AREAD;
+            end
+            // the part's box and run count, one operation each
+            W_BOX: if (can_issue) begin
+                step <= step + 3'd1;
+                o_go <= step != 3'd5;   // OP_GEN
+                case (step)
+                    3'd0: {g_x, g_n, g_k} <= {V_XMIN[9:0], V_XMIN_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_min}};
+                    3'd1: {g_x, g_n, g_k} <= {V_XMAX[9:0], V_XMAX_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_max}};
+                    3'd2: {g_x, g_n, g_k} <= {V_YMIN[9:0], V_YMIN_LIMBS[2:0], {{(64 - YW){1'b0}}, by_min}};
+                    3'd3: {g_x, g_n, g_k} <= {V_YMAX[9:0], V_YMAX_LIMBS[2:0], {{(64 - YW){1'b0}}, by_max}};
+                    3'd4: {g_x, g_n, g_k} <= {V_N_RUNS[9:0], V_N_RUNS_LIMBS[2:0], {{(64 - RW){1'b0}}, b_runs}};
+                    default: st <= W_FINISH;
+                endcase
             end
             // a row on: r -= rc; if that borrowed: r += D (on r: after its write); q -= qc + borrow
             W_DDA: if (!d_init) begin

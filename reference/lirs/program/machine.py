@@ -78,7 +78,8 @@ def part_fields(pd):
         return dict.fromkeys(ports.PART_VARS, 0)
     xmin, xmax, ymin, ymax = pd.bbox()
     m = pd.moments()
-    return {**{var: m[name] for var, name in zip(ports.PART_VARS, ports.MOMENTS)}, "xmin": xmin, "xmax": xmax, "ymin": ymin,
+    return {**{var: m[name] * (6 if var in ports.SIX else 1) for var, name in zip(ports.PART_VARS, ports.MOMENTS)},
+            "xmin": xmin, "xmax": xmax, "ymin": ymin,
             "ymax": ymax, "n_runs": len(pd.runs[0]), "cut": int(pd.cut)}
 
 

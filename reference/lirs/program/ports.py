@@ -21,10 +21,12 @@ DESC = [
     ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0),
     ("parts", 8, 0), ("specks", 16, 0), ("parts_dropped", 16, 0),
 ]
-# the moments of a part, and the variables take_part loads them into, with its box, runs and cut flag
+# the moments of a part, and the variables take_part loads them into (m20 and m21 times 6: table_walk
+# sums them without division), with its box, runs and cut flag
 MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
-PART_VARS = ("N", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03",
+PART_VARS = ("N", "m10", "m01", "m20x6", "m11", "m02", "m30", "m21x6", "m12", "m03",
              "xmin", "xmax", "ymin", "ymax", "n_runs", "cut")
+SIX = {"m20x6": "m20", "m21x6": "m21"}
 # the listing's variables table_walk uses, in the register file (post_frame_prog.vh gives their addresses)
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")

@@ -9,7 +9,6 @@ import random
 import cocotb
 import numpy as np
 import pytest
-from cocotb.clock import Clock
 from cocotb.triggers import RisingEdge
 
 import simlib
@@ -21,7 +20,6 @@ from lirs.fixed.parts import part_label
 from lirs.fixed.stream import FrameCtrl
 
 SOURCES = ["../sim/tb_part_label.v", "post/part_label.v", "sdp_ram.v", "lirs_check_params.v"]
-CLOCK_NS = 10
 
 
 def params():
@@ -100,14 +98,10 @@ async def label(dut, p, fd):
 async def parts_equal_the_model(dut):
     p = params()
     rng = random.Random(tb.seed(dut, "parts_equal_the_model"))
-    Clock(dut.clk, CLOCK_NS, unit="ns").start()
     dut.start.value = 0
     dut.kp_addr.value = 0
     dut.rt_addr.value = 0
-    dut.rst.value = 1
-    for _ in range(3):
-        await RisingEdge(dut.clk)
-    dut.rst.value = 0
+    await tb.start_clock(dut)
     fc = FrameCtrl(p)
     count = 40 if simlib.level() == "quick" else 400
     worst = 0.0

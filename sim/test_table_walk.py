@@ -10,7 +10,6 @@ import random
 
 import cocotb
 import pytest
-from cocotb.clock import Clock
 from cocotb.triggers import RisingEdge, Timer
 
 import simlib
@@ -114,12 +113,8 @@ async def run_pass(dut, p, table, roots, root, v, ov, moments=False):
 async def passes_equal_the_model(dut):
     p = params()
     rng = random.Random(tb.seed(dut, "passes_equal_the_model"))
-    Clock(dut.clk, CLOCK_NS, unit="ns").start()
     dut.start.value = 0
-    dut.rst.value = 1
-    for _ in range(3):
-        await RisingEdge(dut.clk)
-    dut.rst.value = 0
+    await tb.start_clock(dut)
     count = 24 if simlib.level() == "quick" else 200
     for k, (table, roots, root, part, v, ov) in enumerate(passes(rng, p, count)):
         want = walk_pass(part, v, ov)
@@ -134,12 +129,8 @@ async def moments_equal_the_model(dut):
     frames of several parts and of drawn ones, added to zeros."""
     p = params()
     rng = random.Random(tb.seed(dut, "moments_equal_the_model"))
-    Clock(dut.clk, CLOCK_NS, unit="ns").start()
     dut.start.value = 0
-    dut.rst.value = 1
-    for _ in range(3):
-        await RisingEdge(dut.clk)
-    dut.rst.value = 0
+    await tb.start_clock(dut)
     fc, parts = FrameCtrl(p), 0
     names = [n for n in ports.PART_VARS if n != "cut"]
     for _ in range(6 if simlib.level() == "quick" else 60):

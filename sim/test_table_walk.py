@@ -26,6 +26,7 @@ from test_post_frame import make_frame, pass_bound
 
 SOURCES = ["../sim/tb_table_walk.v", "post/table_walk.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
 MULTI = 2                                # one frame in MULTI holds several parts
+MOMENT_CYCLES = 300                      # a moments pass: at most this per run of the table
 CLOCK_NS = 10
 
 
@@ -95,13 +96,14 @@ async def run_pass(dut, p, table, roots, root, v, ov, moments=False):
     dut.start.value = 1
     await RisingEdge(dut.clk)
     dut.start.value = 0
-    bound = pass_bound(y)
-    for _ in range(bound // 64 + 2):
-        await Timer(64 * CLOCK_NS, "ns")
+    bound = MOMENT_CYCLES * len(y) + 100 if moments else pass_bound(y)
+    for k in range(bound // 16 + 2):
+        await Timer(16 * CLOCK_NS, "ns")
         if dut.done.value == 1:
             break
     else:
         raise AssertionError(f"no end within {bound} cycles")
+    run_pass.cycles = 16 * (k + 1)
     got = {}
     for name in v:
         loc = prog.symbols[name]
@@ -131,7 +133,7 @@ async def moments_equal_the_model(dut):
     rng = random.Random(tb.seed(dut, "moments_equal_the_model"))
     dut.start.value = 0
     await tb.start_clock(dut)
-    fc, parts = FrameCtrl(p), 0
+    fc, parts, worst = FrameCtrl(p), 0, 0.0
     names = [n for n in ports.PART_VARS if n != "cut"]
     for _ in range(6 if simlib.level() == "quick" else 60):
         fd = multi_frame(rng, fc, p) if rng.randrange(MULTI) else make_frame(rng, fc, p, "blob", 100)
@@ -148,8 +150,9 @@ async def moments_equal_the_model(dut):
             want = {n: part_fields(pd)[n] for n in names}
             assert got == want, f"part {parts}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
             parts += 1
+            worst = max(worst, run_pass.cycles / len(pd.runs[0]))
     assert parts >= 6
-    dut._log.info(f"{parts} parts' moments equal the model")
+    dut._log.info(f"{parts} parts' moments equal the model; at most {worst:.0f} cycles per run of the part")
 
 
 def configs():

@@ -18,8 +18,8 @@
 // A moments pass (take_part, SPEC 4.0) adds per run [a, b] on line y, n = b - a + 1, F(t) = t (t + 1) / 2:
 //     N += n, m10 += (a + b) n / 2, m01 += y n, m20x6 += 2 (F(b) (2b + 1) - F(a - 1) (2a - 1)) (= 6 s2),
 //     m11 += y s1, m02 += y^2 n, m30 += F(b)^2 - F(a - 1)^2, m21x6 += y 6 s2, m12 += y^2 s1, m03 += y^3 n,
-// every term a sum of 16 x 16-bit products on one multiplier (a fixed schedule, mom_step), assembled in
-// one register and added as one operation; then the part's box and run count. The program divides
+// every term a sum of 16 x 16-bit products on one multiplier (mom_step), each product added into its
+// moment at a limb offset as one operation; then the part's box and run count. The program divides
 // m20x6 and m21x6 by 6.
 //
 // Every addition is limb-serial, a limb a cycle: read (ports A and B), add four cycles on, write the
@@ -70,9 +70,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     reg  [9:0]  u_x, u_y;                          // the operation being issued
     reg  [2:0]  u_n, u_ny, u_i;
     reg  [31:0] u_k, u_kh;                         // K, and its limbs 2 and 3 (OP_GEN only)
-    reg  [9:0]  g_x;                               // OP_GEN: K to g_n limbs at g_x
+    reg  [9:0]  g_x;                               // OP_GEN: K (or -K) to g_n limbs at g_x
     reg  [2:0]  g_n;
     reg  [63:0] g_k;
+    reg         g_sub;
     reg         u_reg, u_sub, u_c0, u_ysg, u_wr, u_busy;
     always @(posedge clk) begin                    // the addresses registered: the data comes three cycles
         rf_ra <= u_x + {7'd0, u_i};                //   after the limb's issue
@@ -127,7 +128,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                     OP_NZ:       {u_x, u_n, u_k} <= {V_NZ[9:0], NZL, 32'd1};
                     OP_XZ:       {u_x, u_n, u_k} <= {V_XZ[9:0], XZL, {{(32 - CW){1'b0}}, qcl}};
                     OP_YZ:       {u_x, u_n, u_k} <= {V_YZ[9:0], YZL, {{(32 - YW){1'b0}}, ay}};
-                    OP_GEN:      {u_x, u_n, u_kh, u_k} <= {g_x, g_n, g_k};
+                    OP_GEN:      {u_x, u_n, u_kh, u_k, u_sub, u_c0} <= {g_x, g_n, g_k, g_sub, g_sub};
                     default:     {u_x, u_n, u_k} <= {V_OVERLAP[9:0], OVL, {{(31 - CW){1'b0}}, c_len}};
                 endcase
             end else if (u_busy) begin
@@ -237,125 +238,135 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     end
 
     // ---------------------------------------------------------------- the moments pass
-    // the run's values (a' = a - 1, 0 for a = 0: F(a - 1) = F(a') (2a - 1) = 0 then), and per run the terms
-    // s1 = (a + b) n / 2, y^2, y^3, F(b), F(a'), 6 s2 = 2 (F(b) (2b + 1) - F(a') (2a' + 1)), assembled in acc
+    // The run's values (a' = a - 1, 0 for a = 0: F(a - 1) = F(a') (2a - 1) = 0 then), then a list of steps
+    // (mom_step): first the products kept as operands, s1 = (a + b) n / 2, y^2, F(b), F(a'), y n,
+    // y (2b + 1), y (2a' + 1); then the terms, each product of 16 x 16 bits added (or subtracted) into its
+    // moment at a limb offset, one operation each, in an order that never puts two on one moment in a
+    // row (a fence waits for the write of the one before).
     reg           mo;                              // the pass is a moments pass
-    reg  [6:0]    ms;                              // W_MOM: the schedule's step
+    reg  [5:0]    me;                              // W_MOM: the step
+    reg  [1:0]    mph;                             // a term's product: issued, in flight, held, added
     reg  [XW:0]   mn, mu, mb1, ma1;                // n, a + b, b + 1, a' + 1
     reg  [XW-1:0] ma0;                             // a'
     reg  [XW+1:0] mb2, ma2;                        // 2b + 1, 2a' + 1
-    reg  [47:0]   r_s1, r_y2, r_y3, r_fb, r_fa, r_k6;
-    reg  [63:0]   acc;
+    reg  [2*XW:0] r_s1;
+    reg  [2*YW-1:0] r_y2;
+    reg  [2*XW-1:0] r_fb, r_fa;
+    reg  [XW+YW:0]  r_yn;
+    reg  [XW+YW+1:0] r_gb, r_ga;
+    reg  [31:0]   p_hold;                          // the term's product
     reg  [XW-1:0] bx_min, bx_max;                  // the part's box and run count
     reg  [YW-1:0] by_min, by_max;
     reg  [RW-1:0] b_runs;
-    // one step: operands A and B (codes below), what the product does two cycles later (dst, at a shift
-    // sh of 0, 16, 17 or 32 bits), and what the step itself does with acc (iss)
-    localparam [3:0] D_S1 = 4'd1, D_Y2 = 4'd2, D_FB = 4'd3, D_FA = 4'd4, D_SET = 4'd5, D_ADD = 4'd6, D_SUB = 4'd7;
-    localparam [3:0] I_Y3 = 4'd1, I_K6 = 4'd2, I_N = 4'd3, I_M10 = 4'd4, I_M20 = 4'd5, I_M01 = 4'd6,
-                     I_M11 = 4'd7, I_M02 = 4'd8, I_M12 = 4'd9, I_M03 = 4'd10, I_M21 = 4'd11, I_M30 = 4'd12;
-    localparam [6:0] MOM_END = 7'd65;
-    function [18:0] mom_step(input [6:0] k);       // {a (5), b (4), dst (4), sh (2), iss (4)}
+    // a step: {kind, operand a, operand b, destination (kept operand or moment), limb offset, times 2,
+    // subtract, fence}; kind: 0 the end, 1 a kept product, 2 a moment plus a register, 3 a moment plus
+    // a product
+    localparam [1:0] K_END = 2'd0, K_KEEP = 2'd1, K_REG = 2'd2, K_TERM = 2'd3;
+    localparam [3:0] V_n = 4'd0, V_m10 = 4'd1, V_m01 = 4'd2, V_m20 = 4'd3, V_m11 = 4'd4, V_m02 = 4'd5,
+                     V_m30 = 4'd6, V_m21 = 4'd7, V_m12 = 4'd8, V_m03 = 4'd9;
+    localparam [3:0] R_S1 = 4'd1, R_Y2 = 4'd2, R_FB = 4'd3, R_FA = 4'd4, R_YN = 4'd5, R_GB = 4'd6, R_GA = 4'd7;
+    function [19:0] mom_step(input [5:0] k);       // {kind 2, a 4, b 5, dst 4, off 2, x2, sub, fence}
         case (k)
-            7'd0:  mom_step = {5'd1,  4'd1,  D_S1,  2'd0, 4'd0};      // (a + b) n
-            7'd1:  mom_step = {5'd2,  4'd2,  D_Y2,  2'd0, 4'd0};      // y y
-            7'd2:  mom_step = {5'd3,  4'd3,  D_FB,  2'd0, 4'd0};      // b (b + 1)
-            7'd3:  mom_step = {5'd4,  4'd4,  D_FA,  2'd0, 4'd0};      // a' (a' + 1)
-            7'd4:  mom_step = {5'd5,  4'd2,  D_SET, 2'd0, 4'd0};      // y^3 = y^2 y
-            7'd5:  mom_step = {5'd6,  4'd2,  D_ADD, 2'd1, 4'd0};
-            7'd6:  mom_step = {5'd7,  4'd5,  D_SET, 2'd0, 4'd0};      // F(b) (2b + 1) - F(a') (2a' + 1)
-            7'd7:  mom_step = {5'd8,  4'd5,  D_ADD, 2'd1, 4'd0};
-            7'd8:  mom_step = {5'd9,  4'd6,  D_SUB, 2'd0, I_Y3};
-            7'd9:  mom_step = {5'd10, 4'd6,  D_SUB, 2'd1, 4'd0};
-            7'd10: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_N};
-            7'd12: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_K6};
-            7'd16: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M10};
-            7'd22: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M20};
-            7'd24: mom_step = {5'd2,  4'd1,  D_SET, 2'd0, 4'd0};      // y n
-            7'd28: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M01};
-            7'd30: mom_step = {5'd11, 4'd2,  D_SET, 2'd0, 4'd0};      // y s1
-            7'd31: mom_step = {5'd12, 4'd2,  D_ADD, 2'd1, 4'd0};
-            7'd34: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M11};
-            7'd36: mom_step = {5'd5,  4'd1,  D_SET, 2'd0, 4'd0};      // y^2 n
-            7'd37: mom_step = {5'd6,  4'd1,  D_ADD, 2'd1, 4'd0};
-            7'd40: mom_step = {5'd5,  4'd11, D_SET, 2'd0, I_M02};     // y^2 s1
-            7'd41: mom_step = {5'd5,  4'd12, D_ADD, 2'd1, 4'd0};
-            7'd42: mom_step = {5'd6,  4'd11, D_ADD, 2'd1, 4'd0};
-            7'd43: mom_step = {5'd6,  4'd12, D_ADD, 2'd3, 4'd0};
-            7'd46: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M12};
-            7'd47: mom_step = {5'd16, 4'd1,  D_SET, 2'd0, 4'd0};      // y^3 n
-            7'd48: mom_step = {5'd17, 4'd1,  D_ADD, 2'd1, 4'd0};
-            7'd49: mom_step = {5'd18, 4'd1,  D_ADD, 2'd3, 4'd0};
-            7'd52: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M03};
-            7'd53: mom_step = {5'd13, 4'd2,  D_SET, 2'd0, 4'd0};      // y 6 s2
-            7'd54: mom_step = {5'd14, 4'd2,  D_ADD, 2'd1, 4'd0};
-            7'd55: mom_step = {5'd15, 4'd2,  D_ADD, 2'd3, 4'd0};
-            7'd56: mom_step = {5'd7,  4'd7,  D_SET, 2'd0, 4'd0};      // F(b)^2 - F(a')^2
-            7'd57: mom_step = {5'd7,  4'd8,  D_ADD, 2'd2, 4'd0};
-            7'd58: mom_step = {5'd8,  4'd8,  D_ADD, 2'd3, I_M21};
-            7'd59: mom_step = {5'd9,  4'd9,  D_SUB, 2'd0, 4'd0};
-            7'd60: mom_step = {5'd9,  4'd10, D_SUB, 2'd2, 4'd0};
-            7'd61: mom_step = {5'd10, 4'd10, D_SUB, 2'd3, 4'd0};
-            7'd64: mom_step = {5'd0,  4'd0,  4'd0,  2'd0, I_M30};
-            default: mom_step = 19'd0;
+            6'd0:  mom_step = {K_KEEP, 4'd1,  5'd1,  R_S1,  2'd0, 3'b000};   // (a + b) n
+            6'd1:  mom_step = {K_KEEP, 4'd2,  5'd2,  R_Y2,  2'd0, 3'b000};   // y y
+            6'd2:  mom_step = {K_KEEP, 4'd3,  5'd3,  R_FB,  2'd0, 3'b000};   // b (b + 1)
+            6'd3:  mom_step = {K_KEEP, 4'd4,  5'd4,  R_FA,  2'd0, 3'b000};   // a' (a' + 1)
+            6'd4:  mom_step = {K_KEEP, 4'd2,  5'd1,  R_YN,  2'd0, 3'b000};   // y n
+            6'd5:  mom_step = {K_KEEP, 4'd2,  5'd5,  R_GB,  2'd0, 3'b000};   // y (2b + 1)
+            6'd6:  mom_step = {K_KEEP, 4'd2,  5'd6,  R_GA,  2'd0, 3'b000};   // y (2a' + 1)
+            6'd7:  mom_step = {K_REG,  4'd0,  5'd0,  V_n,   2'd0, 3'b000};   // N += n
+            6'd8:  mom_step = {K_REG,  4'd0,  5'd0,  V_m10, 2'd0, 3'b000};   // m10 += s1
+            6'd9:  mom_step = {K_REG,  4'd0,  5'd0,  V_m01, 2'd0, 3'b000};   // m01 += y n
+            6'd10: mom_step = {K_TERM, 4'd2,  5'd7,  V_m11, 2'd0, 3'b000};   // m11 += y s1
+            6'd11: mom_step = {K_TERM, 4'd5,  5'd1,  V_m02, 2'd0, 3'b000};   // m02 += y^2 n
+            6'd12: mom_step = {K_TERM, 4'd5,  5'd7,  V_m12, 2'd0, 3'b000};   // m12 += y^2 s1
+            6'd13: mom_step = {K_TERM, 4'd5,  5'd9,  V_m03, 2'd0, 3'b000};   // m03 += y^2 (y n)
+            6'd14: mom_step = {K_TERM, 4'd7,  5'd5,  V_m20, 2'd0, 3'b100};   // m20x6 += 2 F(b) (2b + 1)
+            6'd15: mom_step = {K_TERM, 4'd7,  5'd11, V_m21, 2'd0, 3'b100};   // m21x6 += 2 F(b) y (2b + 1)
+            6'd16: mom_step = {K_TERM, 4'd7,  5'd15, V_m30, 2'd0, 3'b000};   // m30 += F(b)^2
+            6'd17: mom_step = {K_TERM, 4'd2,  5'd8,  V_m11, 2'd1, 3'b000};
+            6'd18: mom_step = {K_TERM, 4'd6,  5'd1,  V_m02, 2'd1, 3'b000};
+            6'd19: mom_step = {K_TERM, 4'd5,  5'd8,  V_m12, 2'd1, 3'b000};
+            6'd20: mom_step = {K_TERM, 4'd5,  5'd10, V_m03, 2'd1, 3'b000};
+            6'd21: mom_step = {K_TERM, 4'd8,  5'd5,  V_m20, 2'd1, 3'b100};
+            6'd22: mom_step = {K_TERM, 4'd7,  5'd12, V_m21, 2'd1, 3'b100};
+            6'd23: mom_step = {K_TERM, 4'd7,  5'd16, V_m30, 2'd1, 3'b100};
+            6'd24: mom_step = {K_TERM, 4'd6,  5'd7,  V_m12, 2'd1, 3'b000};
+            6'd25: mom_step = {K_TERM, 4'd6,  5'd9,  V_m03, 2'd1, 3'b000};
+            6'd26: mom_step = {K_TERM, 4'd9,  5'd6,  V_m20, 2'd0, 3'b110};   // m20x6 -= 2 F(a') (2a' + 1)
+            6'd27: mom_step = {K_TERM, 4'd8,  5'd11, V_m21, 2'd1, 3'b100};
+            6'd28: mom_step = {K_TERM, 4'd8,  5'd16, V_m30, 2'd2, 3'b000};
+            6'd29: mom_step = {K_TERM, 4'd6,  5'd8,  V_m12, 2'd2, 3'b000};
+            6'd30: mom_step = {K_TERM, 4'd6,  5'd10, V_m03, 2'd2, 3'b000};
+            6'd31: mom_step = {K_TERM, 4'd10, 5'd6,  V_m20, 2'd1, 3'b110};
+            6'd32: mom_step = {K_TERM, 4'd8,  5'd12, V_m21, 2'd2, 3'b100};
+            6'd33: mom_step = {K_TERM, 4'd9,  5'd17, V_m30, 2'd0, 3'b010};   // m30 -= F(a')^2
+            6'd34: mom_step = {K_TERM, 4'd9,  5'd13, V_m21, 2'd0, 3'b110};   // m21x6 -= 2 F(a') y (2a' + 1)
+            6'd35: mom_step = {K_TERM, 4'd9,  5'd18, V_m30, 2'd1, 3'b110};
+            6'd36: mom_step = {K_TERM, 4'd9,  5'd14, V_m21, 2'd1, 3'b110};
+            6'd37: mom_step = {K_TERM, 4'd10, 5'd18, V_m30, 2'd2, 3'b010};
+            6'd38: mom_step = {K_TERM, 4'd10, 5'd13, V_m21, 2'd1, 3'b110};
+            6'd39: mom_step = {K_TERM, 4'd10, 5'd14, V_m21, 2'd2, 3'b111};
+            default: mom_step = {K_END, 18'd0};
         endcase
     endfunction
-    wire [18:0] cur = in_mom ? mom_step(ms) : 19'd0;
-    wire [4:0]  c_a = cur[18:14];
-    wire [3:0]  c_b = cur[13:10];
-    wire [3:0]  c_iss = cur[3:0];
-    function [15:0] limb(input [47:0] v, input [1:0] i);
-        limb = v[16 * i +: 16];
-    endfunction
-    assign mom_a = (c_a == 5'd1) ? {{(15 - XW){1'b0}}, mu} : (c_a == 5'd2) ? {{(16 - YW){1'b0}}, ay} :
-                   (c_a == 5'd3) ? {{(16 - XW){1'b0}}, axb} : (c_a == 5'd4) ? {{(16 - XW){1'b0}}, ma0} :
-                   (c_a == 5'd5) ? limb(r_y2, 2'd0) : (c_a == 5'd6) ? limb(r_y2, 2'd1) :
-                   (c_a == 5'd7) ? limb(r_fb, 2'd0) : (c_a == 5'd8) ? limb(r_fb, 2'd1) :
-                   (c_a == 5'd9) ? limb(r_fa, 2'd0) : (c_a == 5'd10) ? limb(r_fa, 2'd1) :
-                   (c_a == 5'd11) ? limb(r_s1, 2'd0) : (c_a == 5'd12) ? limb(r_s1, 2'd1) :
-                   (c_a == 5'd13) ? limb(r_k6, 2'd0) : (c_a == 5'd14) ? limb(r_k6, 2'd1) :
-                   (c_a == 5'd15) ? limb(r_k6, 2'd2) : (c_a == 5'd16) ? limb(r_y3, 2'd0) :
-                   (c_a == 5'd17) ? limb(r_y3, 2'd1) : (c_a == 5'd18) ? limb(r_y3, 2'd2) : 16'd0;
-    assign mom_b = (c_b == 4'd1) ? {{(15 - XW){1'b0}}, mn} : (c_b == 4'd2) ? {{(16 - YW){1'b0}}, ay} :
-                   (c_b == 4'd3) ? {{(15 - XW){1'b0}}, mb1} : (c_b == 4'd4) ? {{(15 - XW){1'b0}}, ma1} :
-                   (c_b == 4'd5) ? {{(14 - XW){1'b0}}, mb2} : (c_b == 4'd6) ? {{(14 - XW){1'b0}}, ma2} :
-                   (c_b == 4'd7) ? limb(r_fb, 2'd0) : (c_b == 4'd8) ? limb(r_fb, 2'd1) :
-                   (c_b == 4'd9) ? limb(r_fa, 2'd0) : (c_b == 4'd10) ? limb(r_fa, 2'd1) :
-                   (c_b == 4'd11) ? limb(r_s1, 2'd0) : (c_b == 4'd12) ? limb(r_s1, 2'd1) : 16'd0;
-    // the product's action, two cycles on (mult16's registers)
-    reg  [5:0]  t1, t2;                            // {dst, sh}
-    wire [1:0]  t_sh = t2[1:0];
-    wire [63:0] sp = {32'd0, px} << ((t_sh == 2'd0) ? 0 : (t_sh == 2'd1) ? 16 : (t_sh == 2'd2) ? 17 : 32);
+    wire [19:0] cur = mom_step(me);
+    wire [1:0]  c_kind = cur[19:18];
+    wire [3:0]  c_a = cur[17:14];
+    wire [4:0]  c_b = cur[13:9];
+    wire [3:0]  c_dst = cur[8:5];
+    wire [1:0]  c_off = cur[4:3];
+    wire        c_x2 = cur[2], c_sub = cur[1], c_fence = cur[0];
+    wire [31:0] y2w = {{(32 - 2 * YW){1'b0}}, r_y2};
+    wire [31:0] s1w = {{(31 - 2 * XW){1'b0}}, r_s1};
+    wire [31:0] ynw = {{(31 - XW - YW){1'b0}}, r_yn};
+    wire [31:0] gbw = {{(30 - XW - YW){1'b0}}, r_gb};
+    wire [31:0] gaw = {{(30 - XW - YW){1'b0}}, r_ga};
+    wire [31:0] fbw = {{(32 - 2 * XW){1'b0}}, r_fb};
+    wire [31:0] faw = {{(32 - 2 * XW){1'b0}}, r_fa};
+    assign mom_a = (c_a == 4'd1) ? {{(15 - XW){1'b0}}, mu} : (c_a == 4'd2) ? {{(16 - YW){1'b0}}, ay} :
+                   (c_a == 4'd3) ? {{(16 - XW){1'b0}}, axb} : (c_a == 4'd4) ? {{(16 - XW){1'b0}}, ma0} :
+                   (c_a == 4'd5) ? y2w[15:0] : (c_a == 4'd6) ? y2w[31:16] : (c_a == 4'd7) ? fbw[15:0] :
+                   (c_a == 4'd8) ? fbw[31:16] : (c_a == 4'd9) ? faw[15:0] : (c_a == 4'd10) ? faw[31:16] : 16'd0;
+    assign mom_b = (c_b == 5'd1) ? {{(15 - XW){1'b0}}, mn} : (c_b == 5'd2) ? {{(16 - YW){1'b0}}, ay} :
+                   (c_b == 5'd3) ? {{(15 - XW){1'b0}}, mb1} : (c_b == 5'd4) ? {{(15 - XW){1'b0}}, ma1} :
+                   (c_b == 5'd5) ? {{(14 - XW){1'b0}}, mb2} : (c_b == 5'd6) ? {{(14 - XW){1'b0}}, ma2} :
+                   (c_b == 5'd7) ? s1w[15:0] : (c_b == 5'd8) ? s1w[31:16] : (c_b == 5'd9) ? ynw[15:0] :
+                   (c_b == 5'd10) ? ynw[31:16] : (c_b == 5'd11) ? gbw[15:0] : (c_b == 5'd12) ? gbw[31:16] :
+                   (c_b == 5'd13) ? gaw[15:0] : (c_b == 5'd14) ? gaw[31:16] : (c_b == 5'd15) ? fbw[15:0] :
+                   (c_b == 5'd16) ? fbw[31:16] : (c_b == 5'd17) ? faw[15:0] : (c_b == 5'd18) ? faw[31:16] : 16'd0;
+    // a kept product lands two cycles on (mult16's registers)
+    reg  [3:0]  t1, t2;
     always @(posedge clk) begin
-        {t2, t1} <= {t1, cur[9:4]};
-        case (t2[5:2])
-            D_S1:  r_s1 <= {17'd0, px[31:1]};
-            D_Y2:  r_y2 <= {16'd0, px};
-            D_FB:  r_fb <= {17'd0, px[31:1]};
-            D_FA:  r_fa <= {17'd0, px[31:1]};
-            D_SET: acc  <= sp;
-            D_ADD: acc  <= acc + sp;
-            D_SUB: acc  <= acc - sp;
+        {t2, t1} <= {t1, (in_mom && mph == 2'd0 && c_kind == K_KEEP) ? c_dst : 4'd0};
+        case (t2)
+            R_S1: r_s1 <= px[2 * XW + 1:1];
+            R_Y2: r_y2 <= px[2 * YW - 1:0];
+            R_FB: r_fb <= px[2 * XW:1];
+            R_FA: r_fa <= px[2 * XW:1];
+            R_YN: r_yn <= px[XW + YW:0];
+            R_GB: r_gb <= px[XW + YW + 1:0];
+            R_GA: r_ga <= px[XW + YW + 1:0];
             default: ;
         endcase
-        if (c_iss == I_Y3) r_y3 <= acc[47:0];
-        if (c_iss == I_K6) r_k6 <= {acc[46:0], 1'b0};
     end
-    // the operation of a step: the moment, its limbs and K
-    function [76:0] mom_op(input [3:0] iss);       // {address, limbs, K}
-        case (iss)
-            I_N:     mom_op = {V_N[9:0], V_N_LIMBS[2:0], {{(63 - XW){1'b0}}, mn}};
-            I_M10:   mom_op = {V_M10[9:0], V_M10_LIMBS[2:0], 16'd0, r_s1};
-            I_M20:   mom_op = {V_M20X6[9:0], V_M20X6_LIMBS[2:0], 16'd0, r_k6};
-            I_M01:   mom_op = {V_M01[9:0], V_M01_LIMBS[2:0], acc};
-            I_M11:   mom_op = {V_M11[9:0], V_M11_LIMBS[2:0], acc};
-            I_M02:   mom_op = {V_M02[9:0], V_M02_LIMBS[2:0], acc};
-            I_M12:   mom_op = {V_M12[9:0], V_M12_LIMBS[2:0], acc};
-            I_M03:   mom_op = {V_M03[9:0], V_M03_LIMBS[2:0], acc};
-            I_M21:   mom_op = {V_M21X6[9:0], V_M21X6_LIMBS[2:0], acc};
-            default: mom_op = {V_M30[9:0], V_M30_LIMBS[2:0], acc};
+    // a moment's address and limbs
+    function [12:0] moment(input [3:0] v);
+        case (v)
+            V_n:     moment = {V_N[9:0], V_N_LIMBS[2:0]};
+            V_m10:   moment = {V_M10[9:0], V_M10_LIMBS[2:0]};
+            V_m01:   moment = {V_M01[9:0], V_M01_LIMBS[2:0]};
+            V_m20:   moment = {V_M20X6[9:0], V_M20X6_LIMBS[2:0]};
+            V_m11:   moment = {V_M11[9:0], V_M11_LIMBS[2:0]};
+            V_m02:   moment = {V_M02[9:0], V_M02_LIMBS[2:0]};
+            V_m30:   moment = {V_M30[9:0], V_M30_LIMBS[2:0]};
+            V_m21:   moment = {V_M21X6[9:0], V_M21X6_LIMBS[2:0]};
+            V_m12:   moment = {V_M12[9:0], V_M12_LIMBS[2:0]};
+            default: moment = {V_M03[9:0], V_M03_LIMBS[2:0]};
         endcase
     endfunction
+    wire [12:0] c_mom = moment(c_dst);
+    wire [31:0] c_reg = (c_dst == V_n) ? {{(31 - XW){1'b0}}, mn} : (c_dst == V_m10) ? s1w : ynw;
 
     // the operation a state issues (o_id follows the state every cycle; o_go says when)
     function [3:0] op_of(input [3:0] st_, input [2:0] step_);
@@ -460,27 +471,51 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 ma0 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {XW{1'b0}} : rd_q[0 +: XW] - 1'b1;
                 ma1 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{XW{1'b0}}, 1'b1} : {1'b0, rd_q[0 +: XW]};
                 ma2 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{(XW + 1){1'b0}}, 1'b1} : {rd_q[0 +: XW], 1'b0} - 1'b1;
-                ms  <= 7'd0;
+                me  <= 6'd0;
+                mph <= 2'd0;
                 if (b_runs == {RW{1'b0}} || rd_q[0 +: XW] < bx_min) bx_min <= rd_q[0 +: XW];
                 if (b_runs == {RW{1'b0}} || rd_q[XW +: XW] > bx_max) bx_max <= rd_q[XW +: XW];
                 if (b_runs == {RW{1'b0}}) by_min <= rd_q[2 * XW +: YW];
                 by_max <= rd_q[2 * XW +: YW];
                 b_runs <= b_runs + 1'b1;
             end
-            // the run's moments on the fixed schedule; each term one operation on its moment
-            W_MOM: begin
-                ms <= ms + 1'b1;
-                if (c_iss >= I_N) begin
-                    o_go <= 1'b1;   // OP_GEN
-                    {g_x, g_n, g_k} <= mom_op(c_iss);
+            // the run's moments: the steps of mom_step
+            W_MOM: case (mph)
+                2'd0: case (c_kind)
+                    K_END: begin
+                        read_run(1'b0);
+                        st <= W_AREAD;
+                    end
+                    K_KEEP: me <= me + 1'b1;           // its product lands in two cycles
+                    K_REG: if (can_issue) begin
+                        o_go <= 1'b1;   // OP_GEN
+                        {g_x, g_n} <= c_mom;
+                        g_k   <= {32'd0, c_reg};
+                        g_sub <= 1'b0;
+                        me    <= me + 1'b1;
+                    end
+                    default: mph <= 2'd1;            // K_TERM: its product is issued
+                endcase
+                2'd1: mph <= 2'd2;
+                2'd2: begin
+                    p_hold <= px;
+                    mph    <= 2'd3;
                 end
-                if (ms == MOM_END) read_run(1'b0);
-                if (ms == MOM_END) st <= W_AREAD;
-            end
+                default: if (can_issue && (!c_fence || quiet)) begin
+                    o_go <= 1'b1;   // OP_GEN
+                    g_x   <= c_mom[12:3] + {8'd0, c_off};
+                    g_n   <= c_mom[2:0] - {1'b0, c_off};
+                    g_k   <= c_x2 ? {31'd0, p_hold, 1'b0} : {32'd0, p_hold};
+                    g_sub <= c_sub;
+                    me    <= me + 1'b1;
+                    mph   <= 2'd0;
+                end
+            endcase
             // the part's box and run count, one operation each
             W_BOX: if (can_issue) begin
-                step <= step + 3'd1;
-                o_go <= step != 3'd5;   // OP_GEN
+                step  <= step + 3'd1;
+                o_go  <= step != 3'd5;   // OP_GEN
+                g_sub <= 1'b0;
                 case (step)
                     3'd0: {g_x, g_n, g_k} <= {V_XMIN[9:0], V_XMIN_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_min}};
                     3'd1: {g_x, g_n, g_k} <= {V_XMAX[9:0], V_XMAX_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_max}};

@@ -7,7 +7,7 @@
 // are both valid.
 //
 // The registers are latched at each SOF: CTRL, THRESHOLD and FRAME_H by frame_ctrl; the post-frame
-// ones (ALPHA .. REF_ANGLE) into the page of the SOF's line-table bank, a block RAM the post-frame
+// ones (ALPHA .. MIN_BLOB) into the page of the SOF's line-table bank, a block RAM the post-frame
 // stage reads (page_*: 16-bit halves at {bank, word address, half}, data two cycles after the
 // address). A page is copied through the read multiplexer, one half a cycle, after the SOF; until it
 // is complete, page_busy holds the bank's descriptor back and AXI requests wait. A write taken in the
@@ -16,7 +16,8 @@ module lirs_regs #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
     parameter MAX_RUNS = 4096,
-    parameter N_LINES  = 2
+    parameter N_LINES  = 2,
+    parameter MAX_PARTS = 16
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -54,21 +55,23 @@ module lirs_regs #(
 `include "lirs_widths.vh"
     localparam VERSION = `LIRS_LAYOUT_VERSION;
     localparam [31:0] CONFIG = {VERSION[7:0], 4'd0, N_LINES[3:0], 3'd0, RW[4:0], YW[3:0], XW[3:0]};
+    localparam [31:0] CAPACITY = {MAX_RUNS[15:0], 8'd0, MAX_PARTS[7:0]};
 
     function [31:0] mask(input integer width);
         mask = 32'hFFFFFFFF >> (32 - width);
     endfunction
     // The registers in map order: rw ones first (index k of cfg_*), then the read-only words.
-    localparam NRW = 10, NREG = 15;
-    localparam [8*NREG-1:0] ADDRS = {`LIRS_REG_STATUS, `LIRS_REG_DROPPED, `LIRS_REG_FRAMES, `LIRS_REG_CONFIG,
-        `LIRS_REG_ID, `LIRS_REG_REF_ANGLE, `LIRS_REG_MIN_AREA, `LIRS_REG_ISO_THR, `LIRS_REG_CS_THR,
-        `LIRS_REG_EQ_THR, `LIRS_REG_ITER_LIMIT, `LIRS_REG_ALPHA, `LIRS_REG_FRAME_H, `LIRS_REG_THRESHOLD,
-        `LIRS_REG_CTRL};
-    localparam [32*NRW-1:0] RESETS = {`LIRS_REG_REF_ANGLE_RESET, `LIRS_REG_MIN_AREA_RESET,
+    localparam NRW = 11, NREG = 17;
+    localparam [8*NREG-1:0] ADDRS = {`LIRS_REG_CAPACITY, `LIRS_REG_STATUS, `LIRS_REG_DROPPED, `LIRS_REG_FRAMES,
+        `LIRS_REG_CONFIG, `LIRS_REG_ID, `LIRS_REG_MIN_BLOB, `LIRS_REG_REF_ANGLE, `LIRS_REG_MIN_AREA,
+        `LIRS_REG_ISO_THR, `LIRS_REG_CS_THR, `LIRS_REG_EQ_THR, `LIRS_REG_ITER_LIMIT, `LIRS_REG_ALPHA,
+        `LIRS_REG_FRAME_H, `LIRS_REG_THRESHOLD, `LIRS_REG_CTRL};
+    localparam [32*NRW-1:0] RESETS = {`LIRS_REG_MIN_BLOB_RESET, `LIRS_REG_REF_ANGLE_RESET, `LIRS_REG_MIN_AREA_RESET,
         `LIRS_REG_ISO_THR_RESET, `LIRS_REG_CS_THR_RESET, `LIRS_REG_EQ_THR_RESET, `LIRS_REG_ITER_LIMIT_RESET,
         `LIRS_REG_ALPHA_RESET, `LIRS_REG_FRAME_H_RESET, `LIRS_REG_THRESHOLD_RESET, `LIRS_REG_CTRL_RESET};
     // rw registers keep only their width (the rest of the word is constant zero)
-    localparam [32*NRW-1:0] MASKS = {mask(`LIRS_REG_REF_ANGLE_WIDTH), mask(`LIRS_REG_MIN_AREA_WIDTH),
+    localparam [32*NRW-1:0] MASKS = {mask(`LIRS_REG_MIN_BLOB_WIDTH), mask(`LIRS_REG_REF_ANGLE_WIDTH),
+        mask(`LIRS_REG_MIN_AREA_WIDTH),
         mask(`LIRS_REG_ISO_THR_WIDTH), mask(`LIRS_REG_CS_THR_WIDTH), mask(`LIRS_REG_EQ_THR_WIDTH),
         mask(`LIRS_REG_ITER_LIMIT_WIDTH), mask(`LIRS_REG_ALPHA_WIDTH), mask(`LIRS_REG_FRAME_H_WIDTH),
         mask(`LIRS_REG_THRESHOLD_WIDTH), mask(`LIRS_REG_CTRL_WIDTH)};
@@ -136,7 +139,7 @@ module lirs_regs #(
     // A read: the address is decoded into flip-flops with the handshake, the word is an AND-OR of the
     // registers under that one-hot select, registered in the next cycle with rvalid. A page copy
     // drives the same select.
-    wire [32*NREG-1:0] words = {30'd0, busy, in_frame, dropped, frames, CONFIG, `LIRS_REG_ID_RESET, rw};
+    wire [32*NREG-1:0] words = {CAPACITY, 30'd0, busy, in_frame, dropped, frames, CONFIG, `LIRS_REG_ID_RESET, rw};
     reg                r_go;
     reg [NREG-1:0]     r_sel;
     reg [31:0]         rword;
@@ -152,7 +155,7 @@ module lirs_regs #(
     // cycle after c_go. A write that comes before the page applies by then: once the pages before
     // it are copied, at the latest in the cycle c_go. A read in flight keeps its select for the cycle
     // of its data.
-    localparam P_FIRST = 3, P_LAST = NRW - 1;            // ALPHA .. REF_ANGLE
+    localparam P_FIRST = 3, P_LAST = NRW - 1;            // ALPHA .. MIN_BLOB
     localparam [NREG-1:0] SEL_FIRST = 1 << P_FIRST;
     reg        c_on, c_bank, c_h, last_sof;
     reg [3:0]  c_k;

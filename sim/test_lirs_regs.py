@@ -4,7 +4,7 @@
 cocotbext-axi's AxiLiteMaster drives the bus with random pauses on all five channels (so write address
 and data arrive apart, and responses are back-pressured). Expected values come from lirs.fixed.layout
 (offsets, reset values, widths) and lirs.fixed.stream.FrameCtrl.write (masking to the width); CONFIG
-from lirs.fixed.params.Params. Every response must be OKAY. The post-frame registers are checked in
+and CAPACITY from lirs.fixed.params.Params. Every response must be OKAY. The post-frame registers are checked in
 the page a SOF latches: against the writes taken at least two cycles before the SOF, the cycle in
 which a latch of the register flip-flops would have seen them.
 """
@@ -38,7 +38,8 @@ AXIL_CYCLES = 3 * PAUSE_PERIOD + 32
 
 
 def params():
-    return Params(**{k: int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")})
+    return Params(**{k: int(os.environ[f"PARAM_{k}"])
+                     for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")})
 
 
 class Bench:
@@ -76,6 +77,9 @@ class Bench:
         if name == "CONFIG":
             p = params()
             return p.XW | p.YW << 4 | p.RW << 8 | p.N_LINES << 16 | VERSION << 24
+        if name == "CAPACITY":
+            p = params()
+            return p.MAX_PARTS | p.MAX_RUNS << 16
         return self.ro.get(name, 0)
 
     async def write(self, offset, data):
@@ -260,11 +264,11 @@ async def pages_latch_at_sof(dut):
     await wr                                          # its last request is answered too
 
 
-PARAMS = [(2048, 2048, 4096, 2), (16, 4096, 65535, 8), (100, 37, 2, 1)]
+PARAMS = [(2048, 2048, 4096, 2, 16), (16, 4096, 65535, 8, 255), (100, 37, 2, 1, 1)]
 
 
-@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines", PARAMS)
-def test_lirs_regs(max_w, max_h, max_runs, n_lines):
+@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts", PARAMS)
+def test_lirs_regs(max_w, max_h, max_runs, n_lines, max_parts):
     simlib.run("lirs_regs", ["lirs_regs.v", "sdp_ram.v"],
-               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines},
+               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines, "MAX_PARTS": max_parts},
                test_module="test_lirs_regs")

@@ -31,7 +31,7 @@ SIX = {"m20x6": "m20", "m21x6": "m21"}
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
 
-# the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. REF_ANGLE)
+# the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. MIN_BLOB)
 _RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
 PAGED = tuple(_RW[_RW.index("FRAME_H") + 1:])
 

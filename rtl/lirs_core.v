@@ -7,7 +7,8 @@ module lirs_core #(
     parameter MAX_W    = 2048,
     parameter MAX_H    = 2048,
     parameter MAX_RUNS = 4096,
-    parameter N_LINES  = 2
+    parameter N_LINES  = 2,
+    parameter MAX_PARTS = 16
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -61,7 +62,7 @@ module lirs_core #(
             if (rec_end) frames <= frames + 32'd1;
         end
 
-    lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) regs (
+    lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) regs (
         .clk(clk), .rst(rst),
         .s_axil_awaddr(s_axil_awaddr), .s_axil_awvalid(s_axil_awvalid), .s_axil_awready(s_axil_awready),
         .s_axil_wdata(s_axil_wdata), .s_axil_wstrb(s_axil_wstrb), .s_axil_wvalid(s_axil_wvalid),
@@ -77,10 +78,7 @@ module lirs_core #(
     wire                      desc_valid, desc_ready, rd_release;
     wire [15:0]               desc_frame_id, desc_flags, desc_width, desc_height;
     wire [RW-1:0]             desc_n_runs;
-    wire                      desc_next;
-    wire [15:0]               desc_limb;
-    wire [XW-1:0]             desc_xmin, desc_xmax;
-    wire [YW-1:0]             desc_ymin, desc_ymax;
+    wire [YW-1:0]             desc_y_f;
     wire [RW-1:0]             rd_addr;
     wire [YW+2*XW-1:0]        rd_data;
 
@@ -94,8 +92,7 @@ module lirs_core #(
         .desc_bank(desc_bank),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_next(desc_next), .desc_limb(desc_limb),
-        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_y_f(desc_y_f),
         .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release), .in_frame(in_frame), .dropped(dropped));
 
     // The post-frame stage's clock. The Verilator harness (lirs.engine_rtl) defines LIRS_SIM_IDLE_GATE so
@@ -115,13 +112,12 @@ module lirs_core #(
     assign post_clk = clk;
 `endif
 
-    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) post (
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) post (
         .clk(post_clk), .rst(rst),
         .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),
         .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_next(desc_next), .desc_limb(desc_limb),
-        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_y_f(desc_y_f),
         .cfg_addr(page_addr), .cfg_data(page_data), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
         .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));

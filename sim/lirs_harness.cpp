@@ -4,8 +4,8 @@
 //
 //   lirs_rtl [--check] [--backpressure PERCENT] [--seed N] CASE.vec
 //
-// stdout: "record I W0 .. W33" (hex) and "latency I CYCLES" (from the beat that closes frame I to the
-// record's last word). stderr: a summary with beats, cycles, input stalls and simulation speed.
+// stdout: "record I W0 .. W35" (hex) and "latency I CYCLES" (from the beat that closes record I's frame
+// to the record's last word). stderr: a summary with beats, cycles, input stalls and simulation speed.
 // --check compares the records with the case's expected ones; exit 1 on any difference.
 #include <chrono>
 #include <cstdint>
@@ -29,7 +29,7 @@ const std::map<std::string, uint32_t> kRegs = {
     {"CTRL", LIRS_REG_CTRL},           {"THRESHOLD", LIRS_REG_THRESHOLD}, {"FRAME_H", LIRS_REG_FRAME_H},
     {"ALPHA", LIRS_REG_ALPHA},         {"ITER_LIMIT", LIRS_REG_ITER_LIMIT}, {"EQ_THR", LIRS_REG_EQ_THR},
     {"CS_THR", LIRS_REG_CS_THR},       {"ISO_THR", LIRS_REG_ISO_THR},     {"MIN_AREA", LIRS_REG_MIN_AREA},
-    {"REF_ANGLE", LIRS_REG_REF_ANGLE},
+    {"REF_ANGLE", LIRS_REG_REF_ANGLE},     {"MIN_BLOB", LIRS_REG_MIN_BLOB},
 };
 
 [[noreturn]] void fail(const std::string& msg) {
@@ -204,7 +204,7 @@ int main(int argc, char** argv) {
         else if (a[0] != '+') path = a;
     }
     if (path.empty()) fail("usage: lirs_rtl [--check] [--backpressure PERCENT] [--seed N] CASE.vec");
-    const int params[4] = {LIRS_MAX_W, LIRS_MAX_H, LIRS_MAX_RUNS, LIRS_N_LINES};
+    const int params[5] = {LIRS_MAX_W, LIRS_MAX_H, LIRS_MAX_RUNS, LIRS_N_LINES, LIRS_MAX_PARTS};
     Case c;
     std::string err = lirs_vec::read_case(path, params, c);
     for (const Event& e : c.events)
@@ -245,10 +245,16 @@ int main(int argc, char** argv) {
     uint64_t beats_done = bench.cycle();
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     drain();
+    // a frame's records follow each other, its last one is part parts - 1 (or the one of parts = 0)
+    size_t frame = 0;
     for (size_t k = 0; k < bench.records.size(); ++k) {
-        lirs_vec::print_record(k, bench.records[k]);
-        if (k < close_cycles.size())
-            std::printf("latency %zu %llu\n", k, (unsigned long long)(bench.record_cycles[k] - close_cycles[k]));
+        const std::vector<uint32_t>& w = bench.records[k];
+        lirs_vec::print_record(k, w);
+        if (frame < close_cycles.size())
+            std::printf("latency %zu %llu\n", k, (unsigned long long)(bench.record_cycles[k] - close_cycles[frame]));
+        const uint32_t part = w[LIRS_FIELD_PART_WORD] >> LIRS_FIELD_PART_LSB & 0xFF;
+        const uint32_t parts = w[LIRS_FIELD_PARTS_WORD] >> LIRS_FIELD_PARTS_LSB & 0xFF;
+        if (parts == 0 || part + 1 == parts) ++frame;
     }
     const size_t bad = check ? lirs_vec::check_records(path, bench.records, c.expected) : 0;
     std::fprintf(stderr, "%s: %zu records, %llu beats in %llu cycles (%llu input stalls), %.2f Mbeat/s%s\n",

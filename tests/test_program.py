@@ -66,8 +66,8 @@ def test_records_equal_the_model(p):
 
 
 # the order of a frame's events: one descriptor, a record per kept part (or one), one bank
-EVENT_ORDER = re.compile(r"take_frame free_descriptor( take_part( walk_overlap| walk_split)* send_record)+"
-                         r" release_table")
+EVENT_ORDER = re.compile(r"take_frame free_descriptor label_parts( take_part( walk_overlap| walk_split)*"
+                         r" send_record)+ release_table")
 
 
 def compile_text(src):
@@ -119,9 +119,10 @@ def test_take_part_loads_each_part_then_zeros():
             self.seen.append({v: self.variable(v) for v in ports.PART_VARS})
 
     src = "".join(f"{v}: u(64)\n" for v in ports.PART_VARS)
-    src += "def main():\n    take_frame()\n" + "    take_part()\n    send_record()\n" * (len(pds) + 1)
+    src += "def main():\n    take_frame()\n    free_descriptor()\n    label_parts()\n"
+    src += "    take_part()\n    send_record()\n" * (len(pds) + 1)
     m = Recording(compile_text(src))
-    m.parts, m.seen = list(pds), []
+    m.kept, m.seen = list(pds), []
     assert len(m.run()) == len(pds) + 1
     assert m.seen == [part_fields(pd) for pd in pds] + [dict.fromkeys(ports.PART_VARS, 0)]
     vh = ports_vh(program())

@@ -40,7 +40,7 @@ def verilator_env():
 
 
 def build_dir(params, idle_gate=True):
-    name = f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+    name = f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}-parts{params.MAX_PARTS}"
     return ROOT / "build" / "rtl" / (name if idle_gate else name + "-clocked")
 
 
@@ -58,11 +58,11 @@ def build(params, idle_gate):
     sources = rtl + sorted(RTL.glob("**/*.vh")) + [HARNESS, ROOT / "hls" / "lirs_vectors.h"]
     if exe.exists() and exe.stat().st_mtime > max(s.stat().st_mtime for s in sources):
         return exe
-    defines = " ".join(f"-DLIRS_{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES"))
+    defines = " ".join(f"-DLIRS_{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS"))
     cmd = ["verilator", "--cc", "--exe", "--build", "-j", "2", "-O3", "--x-assign", "fast", "--x-initial", "fast",
            "-Wno-fatal", *(["-DLIRS_SIM_IDLE_GATE"] if idle_gate else []), "--top-module", "lirs_core", *(f"-I{ROOT / d}" for d in CORE_DIRS), "--Mdir", str(out), "-o", "lirs_rtl",
            "-CFLAGS", f"-O3 -march=native -I{ROOT / 'hls'} {defines}"]
-    cmd += [f"-G{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")]
+    cmd += [f"-G{k}={getattr(params, k)}" for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")]
     cmd += [str(s) for s in rtl] + [str(HARNESS)]
     try:
         done = subprocess.run(cmd, capture_output=True, text=True, env=verilator_env())

@@ -5,23 +5,26 @@
 // frame; this module gives it its ports and events.
 //
 //   input ports   desc.*  the descriptor of the frame, which the stream holds until free_descriptor
-//                         (take_frame writes its moments into the register file)
-//                 walk.*  the sums of the last table_walk pass
+//                 part.*  part_label's counts, from label_parts on
 //   output ports  rec.*   the record buffer of result_pack
-//                 walk.*  the line and the mirror centre of the next table_walk pass
-//   events        take_frame (waits for a descriptor), free_descriptor (desc_ready: the stream may close
-//                 the next frame; the line-table port now reads this frame's bank), walk_overlap and
-//                 walk_split (a table_walk pass), release_table (rd_release: the bank is free),
-//                 send_record (result_pack sends the record; waits for a free record buffer)
+//   events        take_frame (waits for a descriptor; latches what part_label needs: n_runs, runs_full,
+//                 y_f and MIN_BLOB from the frame's page), free_descriptor (desc_ready: the stream may
+//                 close the next frame; the line-table port now reads this frame's bank), label_parts
+//                 (part_label on the bank), take_part (the next kept part: its root for the walks, its
+//                 cut flag into V_CUT, and table_walk's moments pass; nothing once the parts are done),
+//                 walk_overlap and walk_split (a table_walk pass over the part), release_table
+//                 (rd_release: the bank is free), send_record (result_pack sends the record; waits for a
+//                 free record buffer)
 // Every port is 16-bit limbs at the addresses of lirs/program/ports.py (post_ports.vh); fields narrower
 // than their limbs read as zero-extended.
 module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, desc_width, desc_height,
-                   desc_n_runs, desc_next, desc_limb, desc_xmin, desc_xmax, desc_ymin, desc_ymax, cfg_addr, cfg_data, rd_addr,
-                   rd_data, rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
-    parameter MAX_W    = 2048;
-    parameter MAX_H    = 2048;
-    parameter MAX_RUNS = 4096;
-    parameter N_LINES  = 2;
+                   desc_n_runs, desc_y_f, cfg_addr, cfg_data, rd_addr, rd_data, rd_release, m_axis_rec_tdata,
+                   m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
+    parameter MAX_W     = 2048;
+    parameter MAX_H     = 2048;
+    parameter MAX_RUNS  = 4096;
+    parameter N_LINES   = 2;
+    parameter MAX_PARTS = 16;
 `include "lirs_widths.vh"
 `include "post_ports.vh"
 `include "post_frame_prog.vh"
@@ -35,12 +38,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     input  wire [15:0]       desc_width;
     input  wire [15:0]       desc_height;
     input  wire [RW-1:0]     desc_n_runs;
-    output wire              desc_next;        // the moments, m00 .. m03 in ceil(MW / 16) limbs each:
-    input  wire [15:0]       desc_limb;        // the next limb in the cycle after desc_next
-    input  wire [XW-1:0]     desc_xmin;
-    input  wire [XW-1:0]     desc_xmax;
-    input  wire [YW-1:0]     desc_ymin;
-    input  wire [YW-1:0]     desc_ymax;
+    input  wire [YW-1:0]     desc_y_f;
     output wire [4:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
     input  wire [15:0]       cfg_data;         // ... two cycles after the address
     output wire [RW-1:0]     rd_addr;
@@ -52,10 +50,16 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     output wire              m_axis_rec_tlast;
     output reg               busy;
 
-    lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) u_check ();
+    lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES),
+                        .MAX_PARTS(MAX_PARTS)) u_check ();
     localparam [3:0] LINES = N_LINES[3:0];
-    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_WALK_OV = 3'd2, E_WALK = 3'd3, E_RELEASE = 3'd4,
-                     E_SEND = 3'd5;
+    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_LABEL = 3'd2, E_PART = 3'd3, E_WALK_OV = 3'd4, E_WALK = 3'd5,
+                     E_RELEASE = 3'd6, E_SEND = 3'd7;
+    localparam AW = $clog2(MAX_RUNS);
+    localparam PW = $clog2(MAX_PARTS + 1);
+    localparam KW = $clog2((MAX_PARTS < 2) ? 2 : MAX_PARTS);
+    localparam integer MIN_BLOB_AT = PIN_DESC_MIN_BLOB - PIN_PAGE_BASE;
+    localparam [4:0] MIN_BLOB_PAGE = MIN_BLOB_AT[4:0];     // its {word, half} in the page
 
     // ---------------------------------------------------------------- the engine
     wire [9:0]  in_addr, out_addr, x_ra, x_rb, x_wa;
@@ -78,20 +82,21 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     // The registers latched at the frame's SOF are ports from PIN_PAGE_BASE: its page in lirs_regs,
     // {word address, half} (post_ports.vh).
     wire         cfg_hit = (in_addr[9:5] == PIN_PAGE_BASE[9:5]);
-    assign       cfg_addr = in_addr[4:0];
+    reg          tk_on;                                 // take_frame reads MIN_BLOB from the page
+    assign       cfg_addr = tk_on ? MIN_BLOB_PAGE : in_addr[4:0];
+    wire [PW-1:0] pl_parts;
+    wire [15:0]  pl_specks, pl_dropped;
     reg  [16*16-1:0] dflat;
     always @* begin
         dflat = {16 * 16{1'b0}};
-        dflat[16*PIN_DESC_FRAME_ID +: 16]  = desc_frame_id;
-        dflat[16*PIN_DESC_FLAGS +: 16]     = desc_flags;
-        dflat[16*PIN_DESC_WIDTH +: 16]     = desc_width;
-        dflat[16*PIN_DESC_HEIGHT +: 16]    = desc_height;
-        dflat[16*PIN_DESC_N_RUNS +: RW]    = desc_n_runs;
-        dflat[16*PIN_DESC_XMIN +: XW]      = desc_xmin;
-        dflat[16*PIN_DESC_XMAX +: XW]      = desc_xmax;
-        dflat[16*PIN_DESC_YMIN +: YW]      = desc_ymin;
-        dflat[16*PIN_DESC_YMAX +: YW]      = desc_ymax;
-        dflat[16*PIN_DESC_N_LINES +: 4]    = LINES;
+        dflat[16*PIN_DESC_FRAME_ID +: 16]      = desc_frame_id;
+        dflat[16*PIN_DESC_FLAGS +: 16]         = desc_flags;
+        dflat[16*PIN_DESC_WIDTH +: 16]         = desc_width;
+        dflat[16*PIN_DESC_HEIGHT +: 16]        = desc_height;
+        dflat[16*PIN_DESC_N_LINES +: 4]        = LINES;
+        dflat[16*PIN_PART_PARTS +: PW]         = pl_parts;
+        dflat[16*PIN_PART_SPECKS +: 16]        = pl_specks;
+        dflat[16*PIN_PART_PARTS_DROPPED +: 16] = pl_dropped;
     end
     // three registered steps: the address decoded (the descriptor has 16 limbs at most), the selected
     // limb of each group of 4, the limb
@@ -118,94 +123,90 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     end
 
     // ---------------------------------------------------------------- events
-    wire walk_done, send_ok;
-    reg  walk_go, walk_started, ev_ok, taken;
-    reg  [RW-1:0] walk_runs;
+    wire walk_done, send_ok, pl_done;
+    reg  walk_go, walk_started, ev_ok;
+    reg  [RW-1:0] n_runs;                              // the frame's, for part_label and the walks
+    reg           runs_full;
+    reg  [YW-1:0] y_f;
+    reg  [15:0]   min_blob;
+    reg  [1:0]    tk_n;                                // take_frame: the page's two cycles
+    reg           tk_done, pl_go, pl_started;
+    // take_part: the kept list's word kp two cycles after its address, then the cut flag into V_CUT
+    // through the engine's write port, then the moments pass
+    reg  [PW-1:0] kp;                                 // the next kept part
+    reg  [2:0]    pt_n;
+    reg           pt_on, pt_mom, cut_we;
+    reg  [AW-1:0] part_root;
+    wire [AW-1:0] kp_root;
+    wire          kp_cut;
+    reg           kp_cut_q;
     assign ev_ready = ev_ok;                           // registered: nothing reaches the engine's sequencer
     wire ev_done = ev_valid && ev_ok;
-    assign ext_en = walk_started || cp_we;             // the engine waits in the event meanwhile
-    assign x_we = w_we || cp_we;                       // table_walk's write port and the copy's are
-    assign x_wa = w_wa | cp_wa;                        // zero while idle
-    assign x_wd = w_wd | cp_wd;
+    wire walk_ev = ev_code == E_WALK_OV || ev_code == E_WALK || (ev_code == E_PART && pt_mom);
+    assign ext_en = walk_started || cut_we;            // the engine waits in the event meanwhile
+    assign x_we = w_we || cut_we;                      // table_walk's write port and the flag's are
+    assign x_wa = w_wa | (cut_we ? V_CUT[9:0] : 10'd0); // zero while idle
+    assign x_wd = w_wd | {15'd0, cut_we && kp_cut_q};
     always @(posedge clk) begin
         ev_ok <= ev_valid && !ev_ok && !rst &&
-                 ((ev_code == E_TAKE) ? cp_done :
+                 ((ev_code == E_TAKE) ? tk_done :
+                  (ev_code == E_LABEL) ? pl_started && pl_done && !pl_go :
+                  (ev_code == E_PART) ? pt_on && pt_n == 3'd4 && (!pt_mom || (walk_started && walk_done && !walk_go)) :
                   (ev_code == E_WALK_OV || ev_code == E_WALK) ? walk_started && walk_done && !walk_go :
                   (ev_code == E_SEND) ? send_ok : 1'b1);
-        walk_go    <= ev_valid && (ev_code == E_WALK_OV || ev_code == E_WALK) && !walk_started && !walk_go && !rst;
+        // take_frame: the descriptor's run count, overflow line and the page's MIN_BLOB
+        tk_on <= ev_valid && ev_code == E_TAKE && desc_valid && !tk_done && !rst && !(tk_on && tk_n == 2'd3);
+        tk_n  <= tk_on ? tk_n + 2'd1 : 2'd0;
+        if (tk_on && tk_n == 2'd3) begin
+            min_blob  <= cfg_data;
+            n_runs    <= desc_n_runs;
+            runs_full <= desc_flags[`LIRS_FLAG_RUNS_FULL];
+            y_f       <= desc_y_f;
+        end
+        if (rst || ev_done) tk_done <= 1'b0;
+        else if (tk_on && tk_n == 2'd3) tk_done <= 1'b1;
+        // label_parts
+        pl_go <= ev_valid && ev_code == E_LABEL && !pl_started && !pl_go && !rst;
+        if (rst || ev_done) pl_started <= 1'b0;
+        else if (pl_go) pl_started <= 1'b1;
+        if (ev_done && ev_code == E_LABEL) kp <= {PW{1'b0}};
+        // take_part: count 0..4 (the list's latency, the flag's write), then the pass if a part is left
+        if (rst || ev_done) begin
+            pt_on  <= 1'b0;
+            pt_n   <= 3'd0;
+        end else if (ev_valid && ev_code == E_PART) begin
+            pt_on <= 1'b1;
+            if (pt_on && pt_n != 3'd4) pt_n <= pt_n + 3'd1;
+        end
+        if (ev_valid && ev_code == E_PART && !pt_on) pt_mom <= (kp != pl_parts);
+        if (pt_on && pt_n == 3'd2) begin
+            part_root <= kp_root;
+            kp_cut_q  <= pt_mom && kp_cut;
+        end
+        cut_we <= pt_on && pt_n == 3'd3 && !rst;
+        if (ev_done && ev_code == E_PART && pt_mom) kp <= kp + 1'b1;
+        walk_go <= ev_valid && walk_ev && !walk_started && !walk_go && !rst &&
+                   (ev_code != E_PART || (pt_on && pt_n == 3'd4));
         if (rst || ev_done) walk_started <= 1'b0;
         else if (walk_go) walk_started <= 1'b1;
         desc_ready <= ev_done && ev_code == E_FREE && !rst;
-        taken <= ev_done && ev_code == E_TAKE;
-        if (taken) walk_runs <= desc_n_runs;           // the walks come after free_descriptor
         rd_release <= ev_done && ev_code == E_RELEASE && !rst;
     end
 
-    // ---------------------------------------------------------------- take_frame
-    // The descriptor's moments into their variables (V_N .. V_M03, consecutive: lirs.program.build),
-    // a limb a cycle through the engine's write port: moment_acc shifts them out on desc_next, and the
-    // limbs of a variable above its moment's are zeros.
-    function [2:0] var_limbs(input [3:0] f);           // at the largest parameters (the program's)
-        case (f)
-            4'd0: var_limbs = V_N_LIMBS;   4'd1: var_limbs = V_M10_LIMBS; 4'd2: var_limbs = V_M01_LIMBS;
-            4'd3: var_limbs = V_M20_LIMBS; 4'd4: var_limbs = V_M11_LIMBS; 4'd5: var_limbs = V_M02_LIMBS;
-            4'd6: var_limbs = V_M30_LIMBS; 4'd7: var_limbs = V_M21_LIMBS; 4'd8: var_limbs = V_M12_LIMBS;
-            default: var_limbs = V_M03_LIMBS;
-        endcase
-    endfunction
-    localparam integer L00 = (NW + 15) / 16, L10 = (MW10 + 15) / 16, L01 = (MW01 + 15) / 16,
-                       L20 = (MW20 + 15) / 16, L11 = (MW11 + 15) / 16, L02 = (MW02 + 15) / 16,
-                       L30 = (MW30 + 15) / 16, L21 = (MW21 + 15) / 16, L12 = (MW12 + 15) / 16,
-                       L03 = (MW03 + 15) / 16;
-    function [2:0] mom_limbs(input [3:0] f);           // at this core's (moment_acc's)
-        case (f)
-            4'd0: mom_limbs = L00[2:0]; 4'd1: mom_limbs = L10[2:0]; 4'd2: mom_limbs = L01[2:0];
-            4'd3: mom_limbs = L20[2:0]; 4'd4: mom_limbs = L11[2:0]; 4'd5: mom_limbs = L02[2:0];
-            4'd6: mom_limbs = L30[2:0]; 4'd7: mom_limbs = L21[2:0]; 4'd8: mom_limbs = L12[2:0];
-            default: mom_limbs = L03[2:0];
-        endcase
-    endfunction
-    reg         cp_on, cp_done, cp_we, cp_next;        // cp_next: the limb is the moment's (desc_next)
-    reg  [3:0]  cp_f;                                  // the moment
-    reg  [2:0]  cp_i;                                  // its limb
-    reg  [9:0]  cp_a, cp_wa;
-    reg  [15:0] cp_wd;
-    wire        cp_start = !cp_on && !cp_done && ev_valid && ev_code == E_TAKE && desc_valid;
-    wire        cp_vend  = (cp_i == var_limbs(cp_f) - 3'd1);          // the variable's last limb
-    wire        cp_more  = cp_on && !(cp_vend && cp_f == 4'd9);
-    wire [3:0]  cp_f_n   = cp_f + {3'd0, cp_vend};
-    wire [2:0]  cp_i_n   = cp_vend ? 3'd0 : cp_i + 3'd1;
-    assign desc_next = cp_next;                        // a flip-flop: it selects in all of the snapshot
-    always @(posedge clk) begin
-        cp_we <= cp_on && !rst;
-        cp_wa <= cp_on ? cp_a : 10'd0;
-        cp_wd <= cp_next ? desc_limb : 16'd0;
-        if (cp_start) begin
-            cp_f <= 4'd0;
-            cp_i <= 3'd0;
-            cp_a <= V_N[9:0];
-        end else if (cp_on) begin
-            cp_f <= cp_f_n;
-            cp_i <= cp_i_n;
-            cp_a <= cp_a + 10'd1;
-        end
-        if (rst) begin
-            cp_on   <= 1'b0;
-            cp_next <= 1'b0;
-            cp_done <= 1'b0;
-        end else begin
-            cp_on   <= cp_start || cp_more;
-            cp_next <= cp_start || (cp_more && cp_i_n < mom_limbs(cp_f_n));   // (every moment has a limb)
-            if (cp_on && !cp_more) cp_done <= 1'b1;
-            else if (ev_done) cp_done <= 1'b0;
-        end
-    end
+    wire [RW-1:0] w_rd_addr, pl_rd_addr;
+    wire [AW-1:0] rd_root;
+    assign rd_addr = pl_done ? w_rd_addr : pl_rd_addr;
+    part_label #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .MAX_PARTS(MAX_PARTS)) u_label (
+        .clk(clk), .rst(rst), .start(pl_go), .n_runs(n_runs), .min_blob(min_blob), .runs_full(runs_full),
+        .y_f(y_f), .done(pl_done), .tb_addr(pl_rd_addr), .tb_data(rd_data), .parts(pl_parts),
+        .specks(pl_specks), .dropped(pl_dropped), .kp_addr(kp[KW-1:0]), .kp_root(kp_root), .kp_cut(kp_cut),
+        .rt_addr(w_rd_addr[AW-1:0]), .rt_root(rd_root));
 
     table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_walk (
-        .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV),
-        .n_runs(walk_runs),
-        .rd_addr(rd_addr), .rd_data(rd_data), .done(walk_done), .rf_ra(x_ra), .rf_rb(x_rb), .rf_da(x_da),
-        .rf_db(x_db), .rf_we(w_we), .rf_wa(w_wa), .rf_wd(w_wd));
+        .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV), .moments(ev_code == E_PART),
+        .n_runs(n_runs), .part_root(part_root),
+        .rd_addr(w_rd_addr), .rd_data(rd_data), .rd_root(rd_root), .done(walk_done), .rf_ra(x_ra), .rf_rb(x_rb),
+        .rf_da(x_da), .rf_db(x_db), .rf_we(w_we), .rf_wa(w_wa), .rf_wd(w_wd));
 
     wire pack_busy;
     result_pack u_pack (

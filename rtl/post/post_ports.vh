@@ -8,9 +8,6 @@ localparam PIN_DESC_FLAGS = 1, PIN_DESC_FLAGS_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_WIDTH = 2, PIN_DESC_WIDTH_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_HEIGHT = 3, PIN_DESC_HEIGHT_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_N_LINES = 4, PIN_DESC_N_LINES_LIMBS = 1;  // 4 bits
-localparam PIN_DESC_PARTS = 5, PIN_DESC_PARTS_LIMBS = 1;  // 8 bits
-localparam PIN_DESC_SPECKS = 6, PIN_DESC_SPECKS_LIMBS = 1;  // 16 bits
-localparam PIN_DESC_PARTS_DROPPED = 7, PIN_DESC_PARTS_DROPPED_LIMBS = 1;  // 16 bits
 localparam PIN_DESC_ALPHA = 70, PIN_DESC_ALPHA_LIMBS = 2;  // 24 bits
 localparam PIN_DESC_ITER_LIMIT = 72, PIN_DESC_ITER_LIMIT_LIMBS = 1;  // 8 bits
 localparam PIN_DESC_EQ_THR = 74, PIN_DESC_EQ_THR_LIMBS = 2;  // 17 bits
@@ -19,6 +16,9 @@ localparam PIN_DESC_ISO_THR = 78, PIN_DESC_ISO_THR_LIMBS = 2;  // 17 bits
 localparam PIN_DESC_MIN_AREA = 80, PIN_DESC_MIN_AREA_LIMBS = 2;  // 32 bits
 localparam PIN_DESC_REF_ANGLE = 82, PIN_DESC_REF_ANGLE_LIMBS = 2;  // 24 bits
 localparam PIN_DESC_MIN_BLOB = 84, PIN_DESC_MIN_BLOB_LIMBS = 1;  // 16 bits
+localparam PIN_PART_PARTS = 8, PIN_PART_PARTS_LIMBS = 1;  // 8 bits
+localparam PIN_PART_SPECKS = 9, PIN_PART_SPECKS_LIMBS = 1;  // 16 bits
+localparam PIN_PART_PARTS_DROPPED = 10, PIN_PART_PARTS_DROPPED_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FLAGS = 0, POUT_REC_FLAGS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_FRAME_ID = 1, POUT_REC_FRAME_ID_LIMBS = 1;  // 16 bits
 localparam POUT_REC_WIDTH = 2, POUT_REC_WIDTH_LIMBS = 1;  // 16 bits
@@ -52,7 +52,7 @@ localparam POUT_REC_PART = 68, POUT_REC_PART_LIMBS = 1;  // 8 bits
 localparam POUT_REC_PARTS = 69, POUT_REC_PARTS_LIMBS = 1;  // 8 bits
 localparam POUT_REC_SPECKS = 70, POUT_REC_SPECKS_LIMBS = 1;  // 16 bits
 localparam POUT_REC_PARTS_DROPPED = 71, POUT_REC_PARTS_DROPPED_LIMBS = 1;  // 16 bits
-localparam PIN_DESC_LIMBS = 8, PIN_PAGE_BASE = 64;
+localparam PIN_DESC_LIMBS = 5, PIN_PAGE_BASE = 64;
 localparam POUT_REC_HALVES = 72;
 localparam V_N = 89, V_N_LIMBS = 2;
 localparam V_M10 = 91, V_M10_LIMBS = 3;

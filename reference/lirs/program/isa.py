@@ -45,9 +45,9 @@ COND = {name: i for i, name in enumerate(CONDS)}
 
 # events: what the engine hands over to the rest of the core
 EVENTS = (
-    "take_frame",        # wait for the descriptor of a closed frame and for part_label on its bank: the
-                         # descriptor's fields and part_label's counts become the input ports
+    "take_frame",        # wait for the descriptor of a closed frame: its fields become the input ports
     "free_descriptor",   # the descriptor is read: the streaming stage may close the next frame into it
+    "label_parts",       # part_label on the frame's bank; wait: its counts become the input ports part.*
     "take_part",         # the next kept part (zeros once none is left): its moments, box, run count and
                          # cut flag into the variables ports.PART_VARS, by a pass over its runs; wait
     "walk_overlap",      # table_walk pass with the centrosymmetry overlap and the split of one line; wait

@@ -61,15 +61,18 @@ def walk_pass(table, v, with_overlap):
     return out
 
 
-def descriptor_fields(fd, params, pd):
+def descriptor_fields(fd, params):
     """What take_frame hands over for a closed frame (lirs.fixed.stream.FrameData): SPEC 3's results with
-    runs_full set, N_LINES, the frame's latched registers, and part_label's counts (pd: any of its
-    PartData)."""
+    runs_full set, N_LINES and the frame's latched registers."""
     flags = set(fd.flags) | ({"runs_full"} if len(fd.runs[0]) > params.MAX_RUNS else set())
     pages = {name: fd.regs[name.upper()] for name in ports.INPUTS["desc"] if name.upper() in fd.regs}
     return {"frame_id": fd.frame_id, "flags": sum(1 << FLAGS[f] for f in flags), "width": fd.width,
-            "height": fd.height, "n_lines": params.N_LINES, "parts": pd.count, "specks": pd.specks,
-            "parts_dropped": pd.dropped, **pages}
+            "height": fd.height, "n_lines": params.N_LINES, **pages}
+
+
+def part_counts(pd):
+    """What label_parts hands over (pd: any PartData of the frame): part.*."""
+    return {"parts": pd.count, "specks": pd.specks, "parts_dropped": pd.dropped}
 
 
 def part_fields(pd):
@@ -99,7 +102,7 @@ class Machine:
     def reset(self):
         self.trace = None                    # a list: every register-file write (pc, address, limb)
         self.step_hook = None                # called with the event before each table_walk pass
-        self.desc, self.parts, self.table = {}, [], ((), (), ())
+        self.desc, self.labels, self.parts, self.table = {}, {}, [], ((), (), ())
         self.regs = list(self.prog.regs_init)
         self.pc, self.n_flag, self.z_flag, self.idx, self.stack = 0, 0, 0, 0, []
         self.steps = 0
@@ -135,8 +138,9 @@ class Machine:
         """Run the program on one closed frame (lirs.fixed.stream.FrameData); the words of its records.
         part_label is the model's (its RTL twin is tested against it in sim/test_part_label.py)."""
         pds = part_label(fd, params)
-        self.desc = self.descriptor(descriptor_fields(fd, params, pds[0]))
-        self.parts = [pd for pd in pds if pd.count]
+        self.desc = self.descriptor(descriptor_fields(fd, params))
+        self.labels = self.descriptor(part_counts(pds[0]), "part")
+        self.kept = [pd for pd in pds if pd.count]
         return self.run()
 
     def run(self, max_steps=2_000_000):
@@ -144,7 +148,7 @@ class Machine:
         self.records = []
         self.record = self.buffer()
         self.events = []
-        self.pc, self.stack, self.held = 0, [], False
+        self.pc, self.stack, self.held, self.labelled = 0, [], False, False
         if self.poison is not None:          # the hardware keeps the last frame's values: rely on none
             noise = self.poison.integers(0, 1 << 16, len(self.regs))
             self.regs = [r if i in self.prog.constants else int(noise[i]) for i, r in enumerate(self.regs)]
@@ -166,10 +170,10 @@ class Machine:
         return to_int(self.regs[loc.addr:loc.addr + loc.limbs], loc.ty.signed)
 
     @staticmethod
-    def descriptor(vals):
-        """The input-port limbs of a frame's descriptor fields (descriptor_fields)."""
+    def descriptor(vals, space="desc"):
+        """The input-port limbs of a space's fields (descriptor_fields, part_counts)."""
         limbs = {}
-        for name, (addr, n, _, _) in ports.INPUTS["desc"].items():
+        for name, (addr, n, _, _) in ports.INPUTS[space].items():
             for i, v in enumerate(to_limbs(vals[name], n)):
                 limbs[addr + i] = v
         return limbs
@@ -184,6 +188,10 @@ class Machine:
         self.table = pd.runs if pd is not None else ((), (), ())
 
     def port_in(self, addr):
+        if addr in self.labels:              # post_frame's own registers, from label_parts on
+            if not self.labelled:
+                raise MachineError(f"IN from port {addr} before label_parts (pc {self.pc})")
+            return self.labels[addr]
         if not self.held:                    # post_frame reads the stream's descriptor, held until freed
             raise MachineError(f"IN from port {addr} outside take_frame .. free_descriptor (pc {self.pc})")
         if addr not in self.desc:
@@ -241,6 +249,9 @@ class Machine:
             self.events.append(ev)
             if ev in ("take_frame", "free_descriptor"):
                 self.held = ev == "take_frame"
+            if ev == "label_parts":
+                self.labelled = True
+                self.parts = list(self.kept)
             if ev == "take_part":
                 self.take_part()
             if ev == "send_record":

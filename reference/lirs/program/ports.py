@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """The ports of the post-frame engine: what IN reads and OUT writes, limb by limb.
 
-Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over and part_label's
-counts, from DESC_BASE, and the registers latched at the frame's SOF, which post_frame reads from the
-frame's page in lirs_regs (PAGE_BASE + 2 x the register's word address + the half). A part's moments, box,
+Input ports: the frame descriptor (desc.*): the fields the streaming stage hands over, from DESC_BASE,
+and the registers latched at the frame's SOF, which post_frame reads from the frame's page in lirs_regs
+(PAGE_BASE + 2 x the register's word address + the half); part_label's counts (part.*), from PART_BASE. A part's moments, box,
 run count and cut flag are no ports: take_part writes them into the listing's variables PART_VARS.
 Output ports: the record buffer (rec.*, one address per 16-bit half-word of the record, SPEC 6.2). Every
 field has the width it has at the largest parameter set; smaller cores pad with zeros. table_walk reads
@@ -17,10 +17,8 @@ from ..fixed.params import LARGEST, Params
 P = Params(**LARGEST)
 
 # (name, width in bits, signed), in address order from the space's base
-DESC = [
-    ("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0),
-    ("parts", 8, 0), ("specks", 16, 0), ("parts_dropped", 16, 0),
-]
+DESC = [("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0)]
+PART = [("parts", 8, 0), ("specks", 16, 0), ("parts_dropped", 16, 0)]
 # the moments of a part, and the variables take_part loads them into (m20 and m21 times 6: table_walk
 # sums them without division), with its box, runs and cut flag
 MOMENTS = ("m00", "m10", "m01", "m20", "m11", "m02", "m30", "m21", "m12", "m03")
@@ -35,7 +33,7 @@ WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "wa
 _RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
 PAGED = tuple(_RW[_RW.index("FRAME_H") + 1:])
 
-DESC_BASE, PAGE_BASE, REC_BASE = 0, 64, 0
+DESC_BASE, PART_BASE, PAGE_BASE, REC_BASE = 0, 8, 64, 0
 
 
 def limbs(width):
@@ -70,9 +68,10 @@ def page_space():
     return out
 
 
-INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}}
-# post_frame decodes 16 descriptor limbs and the page at bits 9:5
-assert sum(limbs(w) for _, w, _ in DESC) <= 16 and PAGE_BASE % 32 == 0
+INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}, "part": space(PART, PART_BASE)}
+# post_frame decodes 16 limbs (the descriptor's, then part_label's) and the page at bits 9:5
+assert sum(limbs(w) for _, w, _ in DESC) <= PART_BASE and PART_BASE + sum(limbs(w) for _, w, _ in PART) <= 16
+assert PAGE_BASE % 32 == 0
 OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
 REC_HALVES = 2 * RECORD_WORDS

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 `default_nettype none
-// LIRS rotation-angle core (reference/SPEC.md): AXI4-Stream video in, one 34-word record per frame out,
+// LIRS rotation-angle core (reference/SPEC.md): AXI4-Stream video in, a 36-word record per part out,
 // configuration over AXI4-Lite. lirs_regs -> lirs_stream (streaming stage) -> post_frame (post-frame
 // stage); the two stages meet at a frame descriptor and the double-buffered line table.
 module lirs_core #(

@@ -2,31 +2,27 @@
 `default_nettype none
 `include "lirs_layout.vh"
 // post_frame on a line table the test fills through a write port (the streaming stage's bank, without
-// the streaming stage); the descriptor and the record stream are post_frame's own ports, but for the
-// moments, which come from desc_moments (m00 .. m03 limb-aligned, as moment_acc's snapshot) and shift
-// out on desc_next; the registers latched at SOF (lirs_regs' page of the frame) come from desc_alpha ..
-// desc_ref_angle: a half of a register word two cycles after its address.
+// the streaming stage); the descriptor and the record stream are post_frame's own ports; the registers
+// latched at SOF (lirs_regs' page of the frame) come from desc_alpha .. desc_min_blob: a half of a
+// register word two cycles after its address.
 module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, desc_frame_id, desc_flags,
-                      desc_width, desc_height, desc_n_runs, desc_moments, desc_xmin, desc_xmax, desc_ymin, desc_ymax,
-                      desc_alpha, desc_iter_limit, desc_eq_thr, desc_cs_thr, desc_iso_thr, desc_min_area,
-                      desc_ref_angle, rd_release, m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready,
-                      m_axis_rec_tlast, busy);
-    parameter MAX_W    = 2048;
-    parameter MAX_H    = 2048;
-    parameter MAX_RUNS = 4096;
-    parameter N_LINES  = 2;
+                      desc_width, desc_height, desc_n_runs, desc_y_f, desc_alpha, desc_iter_limit, desc_eq_thr,
+                      desc_cs_thr, desc_iso_thr, desc_min_area, desc_ref_angle, desc_min_blob, rd_release,
+                      m_axis_rec_tdata, m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
+    parameter MAX_W     = 2048;
+    parameter MAX_H     = 2048;
+    parameter MAX_RUNS  = 4096;
+    parameter N_LINES   = 2;
+    parameter MAX_PARTS = 16;
 `include "lirs_widths.vh"
     input  wire              clk, rst, we_run, desc_valid, m_axis_rec_tready;
     input  wire [RW-1:0]     wa_run, desc_n_runs;
     input  wire [YW+2*XW-1:0] wd_run;
     output wire              desc_ready, rd_release, m_axis_rec_tvalid, m_axis_rec_tlast, busy;
     input  wire [15:0]       desc_frame_id, desc_flags, desc_width, desc_height;
-    localparam ML = (NW + 15) / 16 + (MW10 + 15) / 16 + (MW01 + 15) / 16 + (MW20 + 15) / 16 + (MW11 + 15) / 16 +
-                    (MW02 + 15) / 16 + (MW30 + 15) / 16 + (MW21 + 15) / 16 + (MW12 + 15) / 16 + (MW03 + 15) / 16;
-    input  wire [16*ML-1:0]  desc_moments;
-    input  wire [XW-1:0]     desc_xmin, desc_xmax;
-    input  wire [YW-1:0]     desc_ymin, desc_ymax;
+    input  wire [YW-1:0]     desc_y_f;
     input  wire [23:0]       desc_alpha, desc_ref_angle;
+    input  wire [15:0]       desc_min_blob;
     input  wire [7:0]        desc_iter_limit;
     input  wire [16:0]       desc_eq_thr, desc_cs_thr, desc_iso_thr;
     input  wire [31:0]       desc_min_area;
@@ -47,6 +43,7 @@ module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, 
             `LIRS_REG_ISO_THR >> 2:    cfg_word = {15'd0, desc_iso_thr};
             `LIRS_REG_MIN_AREA >> 2:   cfg_word = desc_min_area;
             `LIRS_REG_REF_ANGLE >> 2:  cfg_word = {8'd0, desc_ref_angle};
+            `LIRS_REG_MIN_BLOB >> 2:   cfg_word = {16'd0, desc_min_blob};
             default:                   cfg_word = 32'd0;
         endcase
     end
@@ -54,23 +51,13 @@ module tb_post_frame (clk, rst, we_run, wa_run, wd_run, desc_valid, desc_ready, 
         cfg_a    <= cfg_addr;
         cfg_data <= cfg_a[0] ? cfg_word[31:16] : cfg_word[15:0];
     end
-    // the snapshot: loaded while no descriptor is offered and in the cycle it first is
-    wire             desc_next;
-    reg  [16*ML-1:0] snap;
-    reg              shown;
-    always @(posedge clk) begin
-        shown <= desc_valid;
-        if (!(desc_valid && shown)) snap <= desc_moments;
-        else if (desc_next) snap <= snap >> 16;
-    end
     sdp_ram #(.DEPTH(1 << RW), .DW(YW + 2 * XW)) table_ram (
         .clk(clk), .we(we_run), .waddr(wa_run), .wdata(wd_run), .raddr(rd_addr), .rdata(rd_data));
 
-    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES)) dut (
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) dut (
         .clk(clk), .rst(rst), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_frame_id(desc_frame_id),
         .desc_flags(desc_flags), .desc_width(desc_width), .desc_height(desc_height), .desc_n_runs(desc_n_runs),
-        .desc_next(desc_next), .desc_limb(snap[15:0]),
-        .desc_xmin(desc_xmin), .desc_xmax(desc_xmax), .desc_ymin(desc_ymin), .desc_ymax(desc_ymax),
+        .desc_y_f(desc_y_f),
         .cfg_addr(cfg_addr), .cfg_data(cfg_data), .rd_addr(rd_addr), .rd_data(rd_data), .rd_release(rd_release),
         .m_axis_rec_tdata(m_axis_rec_tdata), .m_axis_rec_tvalid(m_axis_rec_tvalid),
         .m_axis_rec_tready(m_axis_rec_tready), .m_axis_rec_tlast(m_axis_rec_tlast), .busy(busy));

@@ -4,8 +4,9 @@
 The video stream pauses at random, the record sink applies random backpressure, registers go over
 AXI4-Lite at their positions in the stream. Stimulus: constrained-random frames with random
 configurations (random_frames), the widest and the tallest frames of the parameters with parts in the
-far corner and far from the origin (stream_tb.edge_masks), library workpieces (scene_frames), every
-fault of SPEC 3.1 (fault_cases), all back to back. LIRS_SEED replays a run.
+far corner and far from the origin (stream_tb.edge_masks), frames of 0 to MAX_PARTS + 1 parts and specks
+(parts_frames), the shapes that stress the labelling (stress_frames), library workpieces (scene_frames),
+every fault of SPEC 3.1 (fault_cases), all back to back. LIRS_SEED replays a run.
 """
 
 import itertools
@@ -18,8 +19,8 @@ from cocotbext.axi import AxiLiteBus, AxiLiteMaster, AxiStreamBus, AxiStreamSink
 
 import simlib
 import stream_tb as tb
-from lirs.fixed.cases import (fault_cases, frame_events, gray_frame, random_config, random_frames, random_part,
-                              scene_frames)
+from lirs.fixed.cases import (fault_cases, frame_events, gray_frame, parts_frames, random_config, random_frames,
+                              random_part, scene_frames, stress_frames)
 from lirs.fixed.core import Core
 from lirs.fixed.layout import REGS, RECORD_WORDS
 from lirs.fixed.params import Params
@@ -31,7 +32,7 @@ AXIL_CYCLES = 64                     # an AXI4-Lite access without pauses: lirs_
 
 def core_params():
     p = tb.params()
-    return Params(p.MAX_W, p.MAX_H, p.MAX_RUNS, int(os.environ.get("PARAM_N_LINES", 2)))
+    return Params(p.MAX_W, p.MAX_H, p.MAX_RUNS, int(os.environ["PARAM_N_LINES"]), int(os.environ["PARAM_MAX_PARTS"]))
 
 
 def edge_frames(rng, p):
@@ -48,7 +49,9 @@ def stimulus(rng, p):
     seed = int(rng.integers(1 << 31))
     events = random_frames(seed, 40 * tb.scale(), p, max_size=48)
     events += edge_frames(rng, p)
+    events += parts_frames(seed, 10 * tb.scale(), p, max_size=min(p.MAX_W, p.MAX_H, 120))
     if p.MAX_W >= 200 and p.MAX_H >= 200:
+        events += stress_frames()
         events += scene_frames("plate", (17.0, 200.5), (120,), seed) + scene_frames("key", (300.0,), (90,), seed)
     for case in fault_cases(p).values():
         events += case
@@ -251,7 +254,8 @@ async def reset_while_a_record_leaves(dut):
     await wait_status(axil, 0xFFFFFFFF, bound, "STATUS not idle")
 
 
-@pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES", [(2048, 2048, 4096, 2), (64, 48, 40, 3)])
-def test_lirs_core(MAX_W, MAX_H, MAX_RUNS, N_LINES):
+@pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS", [(2048, 2048, 4096, 2, 16), (64, 48, 40, 3, 3)])
+def test_lirs_core(MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS):
     sources = [str(simlib.REPO / s) for s in synth.CORE_SOURCES]
-    simlib.run("lirs_core", sources, dict(MAX_W=MAX_W, MAX_H=MAX_H, MAX_RUNS=MAX_RUNS, N_LINES=N_LINES))
+    simlib.run("lirs_core", sources, dict(MAX_W=MAX_W, MAX_H=MAX_H, MAX_RUNS=MAX_RUNS, N_LINES=N_LINES,
+                                          MAX_PARTS=MAX_PARTS))

@@ -103,7 +103,7 @@ async def parts_equal_the_model(dut):
     dut.rt_addr.value = 0
     await tb.start_clock(dut)
     fc = FrameCtrl(p)
-    count = 40 if simlib.level() == "quick" else 400
+    count = 40 if simlib.level() == "quick" else 1000
     worst = 0.0
     seen = set()
     for f in range(count):

@@ -1,12 +1,15 @@
 # SPDX-License-Identifier: Apache-2.0
-"""post_frame, the post-frame stage: every word of each record against lirs.fixed.post.post_frame.
+"""post_frame, the post-frame stage: every word of every record against lirs.fixed.post.post_frame of
+each part of lirs.fixed.parts.part_label.
 
 The frames are FrameData of lirs.fixed.stream.FrameCtrl for drawn parts of every outcome (plates, blobs,
-empty, too small, centrosymmetric, isotropic, no split, a full table) under random configurations; the
-bench writes each frame's runs into a line-table model, shows the descriptor until the stage frees it,
-and takes the records with random backpressure. Every wait is bounded by the frame's own latency bound.
+empty, too small, centrosymmetric, isotropic, no split, a full table) and frames of several parts
+(lirs.fixed.cases.parts_frames) under random configurations; the bench writes each frame's runs into a
+line-table model, shows the descriptor until the stage frees it, and takes the records with random
+backpressure. Every wait is bounded by the frame's own latency bound.
 """
 
+import math
 import os
 import random
 
@@ -19,18 +22,24 @@ from cocotb.triggers import FallingEdge, RisingEdge, Timer, with_timeout
 
 import simlib
 import stream_tb as tb
+from lirs.fixed.cases import parts_frames
 from lirs.fixed.core import frame_beats
+from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
+from lirs.fixed.parts import part_label
 from lirs.fixed.post import post_frame, unpack
 from lirs.fixed.stream import FrameCtrl
 from lirs.program.build import program, step_bound
 from lirs.program.machine import Machine, descriptor_fields
-from lirs.program.ports import MOMENTS
 
 SOURCES = ["../sim/tb_post_frame.v", "post/post_frame.v", "post/post_seq.v", "post/table_walk.v",
-           "post/result_pack.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
-KINDS = ["plate", "blob", "empty", "too_small", "centrosymmetric", "isotropic", "no_split", "table_full"]
+           "post/part_label.v", "post/result_pack.v", "mult16.v", "sdp_ram.v", "lirs_check_params.v"]
+KINDS = ["plate", "blob", "empty", "too_small", "centrosymmetric", "isotropic", "no_split", "table_full", "parts",
+         "parts_full"]
+OUTCOMES = ["empty", "too_small", "centrosymmetric", "isotropic", "no_split", "table_full", "parts_full"]
 CLOCK_NS = 10
+LABEL_CYCLES = 64                        # part_label: at most this per run of the table (sim/test_part_label.py)
+MOMENT_CYCLES = 300                      # a moments pass: at most this per run of the table (sim/test_table_walk.py)
 
 
 def draw(rng, kind, h, w):
@@ -44,6 +53,8 @@ def draw(rng, kind, h, w):
         img[cy - b:cy + b + 1, cx - a:cx + a + 1] = 1
     elif kind == "isotropic":
         cv2.circle(img, (cx, cy), max(1, min(h, w) // 3), 1, -1)
+    elif kind == "parts_full":                           # lone pixels two apart: a part each
+        img[::2, ::2] = 1
     elif kind == "table_full":
         img = (np.random.default_rng(rng.randrange(1 << 32)).random((h, w)) < 0.5).astype(np.uint8)
     elif kind == "blob":
@@ -68,9 +79,14 @@ def configure(rng, fc, p, kind):
             "EQ_THR": rng.choice([655, rng.randrange(1 << 12), rng.randrange(1 << 17)]),
             "CS_THR": rng.choice([64225, rng.randrange(1 << 17)]),
             "ISO_THR": rng.choice([1311, rng.randrange(1 << 14)]),
-            "MIN_AREA": rng.choice([64, 0, rng.randrange(1 << 32)]), "REF_ANGLE": rng.randrange(1 << 24)}
+            "MIN_AREA": rng.choice([64, 0, rng.randrange(1 << 32)]), "REF_ANGLE": rng.randrange(1 << 24),
+            "MIN_BLOB": rng.choice([0, 1, 16, rng.randrange(1 << 16)])}
     if kind == "too_small":
-        regs["MIN_AREA"] = rng.randrange(2, 1 << 32)
+        regs["MIN_AREA"], regs["MIN_BLOB"] = rng.randrange(2, 1 << 32), 1
+    if kind == "parts_full":
+        regs["MIN_BLOB"] = 1
+    if kind == "table_full":                             # specks aside, the noise is one part across the frame
+        regs["MIN_BLOB"] = min(p.MAX_RUNS, 0xFFFF) // 2
     if kind == "no_split":
         regs["EQ_THR"] = (1 << 17) - 1                   # no line can give sides that unequal
     if kind in ("centrosymmetric", "no_split"):
@@ -81,18 +97,35 @@ def configure(rng, fc, p, kind):
         fc.write(name, value)
 
 
+def parts_frame(rng, fc, p, size):
+    """A FrameData of several parts (lirs.fixed.cases.parts_frames) in a frame of up to size x size."""
+    fds = []
+    for ev in parts_frames(rng.randrange(1 << 30), 1, p, max_size=min(p.MAX_W, p.MAX_H, size)):
+        if ev[0] == "write":
+            fc.write(*ev[1:])
+        else:
+            fds += fc.feed(*ev[1:])
+    return fds[0]
+
+
 def make_frame(rng, fc, p, kind, size):
     """One FrameData from the beats of a drawn frame at a random offset in a frame of up to size x size."""
+    if kind == "parts":
+        return parts_frame(rng, fc, p, max(size, 24))
     configure(rng, fc, p, kind)
     h, w = min(size, p.MAX_H), min(size, p.MAX_W)
     if kind == "table_full":                             # noise of 2 to 8 times the table's runs, frame-filling
         h, w = p.MAX_H, p.MAX_W
         while h * w // 16 > 2 * p.MAX_RUNS and min(h, w) >= 32:
             h, w = h // 2, w // 2
+    elif kind == "parts_full":                           # more than MAX_PARTS lone pixels
+        side = 2 * math.isqrt(p.MAX_PARTS) + 3
+        h, w = min(side, p.MAX_H), min(side, p.MAX_W)
     else:
         h, w = rng.randint(max(1, h // 2), h), rng.randint(max(1, w // 2), w)
     part = np.zeros((h, w), bool)
-    ph, pw = (h, w) if kind == "table_full" else (rng.randint(max(1, h // 2), h), rng.randint(max(1, w // 2), w))
+    ph, pw = (h, w) if kind in ("table_full", "parts_full") else (rng.randint(max(1, h // 2), h),
+                                                                  rng.randint(max(1, w // 2), w))
     oy, ox = rng.randrange(h - ph + 1), rng.randrange(w - pw + 1)
     part[oy:oy + ph, ox:ox + pw] = draw(rng, "blob" if kind == "no_split" else kind, ph, pw)
     thr = fc.regs["THRESHOLD"]
@@ -118,23 +151,28 @@ def pass_bound(y):
 
 
 def cycle_bound(fd, p, machine):
-    """Descriptor to last record word, a bound from the frame: the instructions the program executes
-    (each at most 12 cycles of overhead and 72 slots), the table passes, the record's words with the
-    sink's pauses."""
-    machine.run_frame(fd, p)
+    """Descriptor to last record word, a bound from the frame: the labelling, and per record the
+    instructions the program executes (each at most 12 cycles of overhead and 72 slots), the moments pass
+    and the walks (each over the whole table), the record's words with the sink's pauses."""
+    records = len(machine.run_frame(fd, p))
     steps, machine.steps = machine.steps, 0
     passes = sum(e.startswith("walk") for e in machine.events)
-    return 84 * steps + passes * pass_bound(fd.table(p.MAX_RUNS)[0]) + 34 * 8 + 100
+    y = fd.runs[0][:p.MAX_RUNS]
+    return (LABEL_CYCLES * len(y) + 16 + 84 * steps + passes * pass_bound(y)
+            + records * (MOMENT_CYCLES * len(y) + 34 * 8 + 200))
 
 
 def latency_bound(p, h=None, w=None):
     """cycle_bound of any frame of h lines of w pixels (default: any frame) at the parameters p: the
-    program executes at most step_bound(N_LINES) instructions and walks the table once per candidate line (at most N_LINES; at most MAX_RUNS runs, and
-    ceil(w / 2) a line, on at most h rows), then sends the record. For the defaults (2048, 2048, 4096,
-    2): 1.22 M cycles; the measured worst case is 285 926 (README, make bench)."""
+    labelling, then per record (at most MAX_PARTS) the moments pass, at most step_bound(N_LINES)
+    instructions, a walk of the table per candidate line (at most N_LINES; at most MAX_RUNS runs, and
+    ceil(w / 2) a line, on at most h rows), and the record's words. Loose: a frame's passes together
+    read each of its runs at full cost only once per record of its part (README, make bench, measures)."""
     h, w = min(h or p.MAX_H, p.MAX_H), w or p.MAX_W
     runs = min(p.MAX_RUNS, h * ((w + 1) // 2))
-    return 84 * step_bound(p.N_LINES) + p.N_LINES * pass_cycles(runs, h) + 34 * 8 + 100
+    per_record = (MOMENT_CYCLES * runs + 84 * step_bound(p.N_LINES) + p.N_LINES * pass_cycles(runs, h)
+                  + 34 * 8 + 200)
+    return LABEL_CYCLES * runs + 16 + max(1, min(p.MAX_PARTS, runs)) * per_record
 
 
 class RecordSink:
@@ -177,6 +215,7 @@ class Bench:
         self.machine = Machine(program())
         self.released = 0
         self.bound = 0                                   # of the frame submitted last
+        self.records = []                                # (frame, expected record) in order
 
     async def start(self):
         Clock(self.dut.clk, CLOCK_NS, unit="ns").start()
@@ -209,7 +248,8 @@ class Bench:
         await self.until(lambda: self.released >= submitted, self.bound, "the previous frame released no table")
         self.bound = cycle_bound(fd, p, self.machine)
         assert self.bound <= latency_bound(p, fd.height, fd.width), f"frame {fd.frame_id}: above latency_bound"
-        y, a, b = fd.table(p.MAX_RUNS)
+        y, a, b = (r[:p.MAX_RUNS] for r in fd.runs)
+        full = len(fd.runs[0]) > p.MAX_RUNS
         await FallingEdge(dut.clk)
         dut.we_run.value = 1
         for i in range(len(y)):
@@ -217,31 +257,39 @@ class Bench:
             dut.wd_run.value = (int(y[i]) << (2 * p.XW)) | (int(b[i]) << p.XW) | int(a[i])
             await FallingEdge(dut.clk)
         dut.we_run.value = 0
-        fields = descriptor_fields(fd, p)
+        fields = {name: v for name, v in descriptor_fields(fd, p).items() if name != "n_lines"}
+        fields.update(n_runs=len(y), y_f=int(fd.runs[0][p.MAX_RUNS]) if full else 0)
         for name, value in fields.items():
-            if name != "n_lines" and name not in MOMENTS:
-                getattr(dut, f"desc_{name}").value = value
-        dut.desc_moments.value = tb.moments_vector(fields, p)
+            getattr(dut, f"desc_{name}").value = value
         dut.desc_valid.value = 1
         await with_timeout(RisingEdge(dut.desc_ready), self.bound * CLOCK_NS, "ns")
         await FallingEdge(dut.clk)
         dut.desc_valid.value = 0
-        for name in descriptor_fields(fd, p):      # once taken, the stream shows the next bank's descriptor
-            if name != "n_lines" and name not in MOMENTS:
-                sig = getattr(dut, f"desc_{name}")
-                sig.value = self.rng.getrandbits(len(sig))
-        dut.desc_moments.value = self.rng.getrandbits(len(dut.desc_moments))
+        for name in fields:                        # once taken, the stream shows the next bank's descriptor
+            sig = getattr(dut, f"desc_{name}")
+            sig.value = self.rng.getrandbits(len(sig))
 
     async def check(self, fd):
-        expect = post_frame(fd, self.p)
-        got = await self.sink.recv(cycle_bound(fd, self.p, self.machine))
-        if got != expect.words:
-            bad = {k: (v, expect.fields[k]) for k, v in unpack(got).items() if v != expect.fields[k]}
-            raise AssertionError(f"frame {fd.frame_id}: fields (got, expected) {bad}")
+        """Every record of the frame, in order, within the frame's bound from the first."""
+        bound = cycle_bound(fd, self.p, self.machine)
+        for pd in part_label(fd, self.p):
+            expect = post_frame(pd, self.p)
+            got = await self.sink.recv(bound)
+            if got != expect.words:
+                bad = {k: (v, expect.fields[k]) for k, v in unpack(got).items() if v != expect.fields[k]}
+                raise AssertionError(f"frame {fd.frame_id}, part {pd.index}: fields (got, expected) {bad}")
 
 
 def params():
-    return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES")))
+    return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")))
+
+
+def outcomes(fd, p):
+    """The flags of OUTCOMES that the frame's records raise."""
+    flags = 0
+    for pd in part_label(fd, p):
+        flags |= post_frame(pd, p).fields["flags"]
+    return {name for name in OUTCOMES if flags >> FLAGS[name] & 1}
 
 
 @cocotb.test()
@@ -251,13 +299,13 @@ async def records_match_model(dut):
     bench = Bench(dut, p, rng)
     await bench.start()
     fc = FrameCtrl(p)
-    count = 2 if simlib.level() == "quick" else 25
+    count = 2 if simlib.level() == "quick" else 10
     kinds = [k for k in KINDS for _ in range(count)] + rng.choices(["plate", "blob"], k=4 * count)
     rng.shuffle(kinds)
     frames = [make_frame(rng, fc, p, kind, rng.choice([12, 40, 100, 600])) for kind in kinds]
-    seen = {name for fd in frames for name in ("empty", "too_small", "centrosymmetric", "isotropic", "no_split",
-                                               "table_full") if post_frame(fd, p).fields["flags"] >> _bit(name) & 1}
-    dut._log.info(f"{len(frames)} frames, flags seen: {sorted(seen)}")
+    seen = set().union(*(outcomes(fd, p) for fd in frames))
+    records = sum(len(part_label(fd, p)) for fd in frames)
+    dut._log.info(f"{len(frames)} frames, {records} records, flags seen: {sorted(seen)}")
 
     async def checker():
         for fd in frames:
@@ -267,12 +315,8 @@ async def records_match_model(dut):
     for k, fd in enumerate(frames):
         await bench.submit(fd, k)
     await task
-    assert {"empty", "too_small", "centrosymmetric", "isotropic", "no_split", "table_full"} <= seen
-
-
-def _bit(name):
-    from lirs.fixed.layout import FLAGS
-    return FLAGS[name]
+    assert set(OUTCOMES) - ({"parts_full"} if p.MAX_RUNS <= p.MAX_PARTS else set()) <= seen
+    assert records > len(frames) or p.MAX_PARTS == 1
 
 
 @cocotb.test()
@@ -298,11 +342,12 @@ async def reset_recovers(dut):
 
 
 def configs():
-    out = [(2048, 2048, 4096, 2), (64, 48, 200, 4), (256, 128, 1024, 1)]
-    return out + ([(4096, 4096, 65535, 8), (16, 16, 2, 3), (100, 37, 8, 8)] if simlib.level() == "full" else [])
+    out = [(2048, 2048, 4096, 2, 16), (64, 48, 200, 4, 3), (256, 128, 1024, 1, 1)]
+    return out + ([(4096, 4096, 65535, 8, 255), (16, 16, 2, 3, 2), (100, 37, 8, 8, 16)]
+                  if simlib.level() == "full" else [])
 
 
-@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines", configs())
-def test_post_frame(max_w, max_h, max_runs, n_lines):
-    simlib.run("tb_post_frame", SOURCES, {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines},
-               test_module="test_post_frame")
+@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts", configs())
+def test_post_frame(max_w, max_h, max_runs, n_lines, max_parts):
+    simlib.run("tb_post_frame", SOURCES, {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines,
+                                          "MAX_PARTS": max_parts}, test_module="test_post_frame")

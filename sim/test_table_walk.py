@@ -14,7 +14,6 @@ from cocotb.triggers import RisingEdge, Timer
 
 import simlib
 import stream_tb as tb
-from lirs.fixed.cases import parts_frames
 from lirs.fixed.params import Params
 from lirs.fixed.parts import connect
 from lirs.fixed.stream import FrameCtrl
@@ -34,17 +33,6 @@ def params():
     return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS")))
 
 
-def multi_frame(rng, fc, p):
-    """A FrameData of several parts (lirs.fixed.cases.parts_frames), MIN_BLOB 1."""
-    fds = []
-    for ev in parts_frames(rng.randrange(1 << 30), 1, p, max_size=min(p.MAX_W, p.MAX_H, 120)):
-        if ev[0] == "write":
-            fc.write(ev[1], 1 if ev[1] == "MIN_BLOB" else ev[2])
-        else:
-            fds += fc.feed(*ev[1:])
-    return fds[0]
-
-
 def passes(rng, p, count):
     """(table, roots, the part's root, its runs, the walk's variables before the pass, overlap?): the
     lines of the program on drawn frames (its own variables at each walk event), then random DDA states."""
@@ -55,7 +43,7 @@ def passes(rng, p, count):
             kind = rng.choice(["plate", "blob", "centrosymmetric", "no_split"])
             fd = make_frame(rng, fc, p, kind, rng.choice([12, 40, 100]))
         else:
-            fd = multi_frame(rng, fc, p)
+            fd = make_frame(rng, fc, p, "parts", 120)
         table = tuple(r[:p.MAX_RUNS] for r in fd.runs)
         if not len(table[0]) or len(fd.runs[0]) > p.MAX_RUNS:
             continue
@@ -135,8 +123,8 @@ async def moments_equal_the_model(dut):
     await tb.start_clock(dut)
     fc, parts, worst = FrameCtrl(p), 0, 0.0
     names = [n for n in ports.PART_VARS if n != "cut"]
-    for _ in range(6 if simlib.level() == "quick" else 60):
-        fd = multi_frame(rng, fc, p) if rng.randrange(MULTI) else make_frame(rng, fc, p, "blob", 100)
+    while parts < (6 if simlib.level() == "quick" else 60):
+        fd = make_frame(rng, fc, p, rng.choice(["parts"] * (MULTI - 1) + ["blob"]), 100)
         table = tuple(r[:p.MAX_RUNS] for r in fd.runs)
         if not len(table[0]):
             continue
@@ -151,7 +139,6 @@ async def moments_equal_the_model(dut):
             assert got == want, f"part {parts}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
             parts += 1
             worst = max(worst, run_pass.cycles / len(pd.runs[0]))
-    assert parts >= 6
     dut._log.info(f"{parts} parts' moments equal the model; at most {worst:.0f} cycles per run of the part")
 
 

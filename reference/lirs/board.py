@@ -5,7 +5,7 @@ keeps the board from stalling, and a serial port opened with the standard librar
 Protocol, 8N1 at 3 Mbaud by default, multi-byte values little-endian:
     host -> board   'W' ADDR D0..D3        register write        'R' ADDR     register read
                     'F' W0 W1 H0 H1 PIXELS  one W x H frame       'X'          reset the core
-    board -> host   'V' D0..D3              read reply            'D' + 34 words of 4 bytes: a record
+    board -> host   'V' D0..D3              read reply            'D' + 36 words of 4 bytes: a record
 A frame's start of frame and ends of line follow from its header. A command left incomplete for 0.1 s is
 abandoned, so a pause resynchronises the link.
 
@@ -70,7 +70,7 @@ def encode_frame(tdata, tuser, tlast):
 
 
 class Decoder:
-    """Board-to-host bytes -> messages ("record", [34 words]) and ("value", int)."""
+    """Board-to-host bytes -> messages ("record", [36 words]) and ("value", int)."""
 
     def __init__(self):
         self.buf = bytearray()
@@ -94,26 +94,28 @@ class Decoder:
 def schedule(events, params=None):
     """[(bytes, need)]: send bytes once `need` records have come back, so that the board never stalls.
 
-    Frame k goes out when min(R(k-1), k-1) records have arrived, R(j) being the golden model's record
-    count after frame j: with FRAME_H = H that is the record of frame k-2 (two frames in flight, the
-    core's two line-table banks), with FRAME_H = 0 every record the stream has closed so far. A reset
-    waits for every record. Returns the steps and the total record count.
+    Frame k goes out once every record of frames 0 .. k-2 has arrived (two frames in flight, the core's
+    two line-table banks): the golden model's records, by their frame id, a frame's records in a row
+    (one per part). A reset waits for every record. Returns the steps and the total record count.
     """
-    core, steps, pending, frames, counts, total = Core(params), [], b"", 0, [], 0
+    core, steps, pending, total = Core(params), [], b"", 0
+    frames, before, seen = 0, 0, []       # since the last reset: frames sent, then each record's frame
     for ev in events:
         if ev[0] == "write":
             pending += encode_write(ev[1], ev[2])
             core.write(ev[1], ev[2])
         elif ev[0] == "reset":
             steps.append((pending + encode_reset(), total))
-            pending = b""
+            pending, frames, before, seen = b"", 0, total, []
             core.reset()
         else:
-            need = min(counts[-1], frames - 1) if frames else 0
+            need = before + sum(1 for f in seen if f <= frames - 2)
             steps.append((pending + encode_frame(*ev[1:]), need))
             pending = b""
-            total += len(core.feed(*ev[1:]))
-            counts.append(total)
+            for rec in core.feed(*ev[1:]):
+                last = seen[-1] if seen else 0
+                seen.append(last + ((rec.fields["frame_id"] - last) & 0xFFFF))    # the id wraps at 2^16
+            total = before + len(seen)
             frames += 1
     if pending:
         steps.append((pending, 0))

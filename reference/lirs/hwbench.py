@@ -10,6 +10,7 @@ golden model) a case written to build/hwbench/, or the synthesis run that gave t
 
 import argparse
 import json
+import math
 import re
 import subprocess
 import sys
@@ -26,6 +27,7 @@ from .fixed.cases import frame_events
 from .fixed.params import Params
 from .fixed.post import unpack
 from .fixed.vectors import parse_records, write_case
+from .scene import Placement, Scene, render
 
 ROOT = engine_rtl.ROOT
 OUT = ROOT / "build" / "hwbench"
@@ -80,16 +82,26 @@ def rows(summary_path=SUMMARY):
     row(f"{BACK_TO_BACK} back-to-back frames: input cycles per frame", int(per_frame) if per_frame.is_integer()
         else round(per_frame, 1), "cycles", cmd)
 
-    # the throughput's worst case at 640x480: a full table of runs, and a part
-    # that every candidate line cuts into equal halves, so that both table passes run
-    img = worst_case_frame(Params())
-    beats = frame_events(img, regs)
-    cmd, s, recs = harness("worst_case", beats + [beats[-1]] * (BACK_TO_BACK - 1))
-    f, lat = recs[0]
-    wh = f"{img.shape[1]}x{img.shape[0]}"
-    row(f"{BACK_TO_BACK} back-to-back {wh} frames, {f['n_runs']} runs each (a full table), every candidate line "
-        "walked: input stalls", s["stalls"], "cycles", cmd)
-    row(f"the same: post-frame latency (the frame time is {img.size} cycles)", lat, "cycles", cmd)
+    # the throughput's worst case: a full table of runs in MAX_PARTS parts that every candidate line cuts
+    # into equal halves, so that every table pass runs for every part
+    for w, h in ((640, 480), (W, H)):
+        img = worst_case_frame(Params(), w, h)
+        beats = frame_events(img, regs)
+        cmd, s, recs = harness(f"worst_case_{w}x{h}", beats + [beats[-1]] * (BACK_TO_BACK - 1))
+        per = [r for r in recs if r[0]["frame_id"] == 0]
+        what = f"{BACK_TO_BACK} back-to-back {w}x{h} frames, each {len(per)} parts of {per[0][0]['n_runs']} runs " \
+               f"(a full table), every candidate line walked"
+        row(f"{what}: input stalls", s["stalls"], "cycles", cmd)
+        row(f"the same: post-frame latency to the last record (the frame time is {img.size} cycles)",
+            per[-1][1], "cycles", cmd)
+
+    # latency per part: MAX_PARTS plates of about 190 px (the size of parts that share a frame)
+    cmd, s, recs = harness("parts", frame_events(parts_frame(Params().MAX_PARTS), regs))
+    lats = [lat for _, lat in recs]
+    row(f"{len(recs)} plates of 190 px in one {W}x{H} frame: post-frame latency to the first / last record",
+        f"{lats[0]} / {lats[-1]}", "cycles", cmd)
+    row("the same: cycles per part after the first", round((lats[-1] - lats[0]) / max(1, len(lats) - 1)),
+        "cycles", cmd)
 
     events = []
     for size in PART_SIZES:
@@ -113,16 +125,26 @@ def rows(summary_path=SUMMARY):
     return out
 
 
-def worst_case_frame(params, w=640, h=480, dash=25, gap=15):
-    """A w x h frame whose part is MAX_RUNS dashes, the same count per row, placed symmetrically about the
-    frame centre (centrosymmetric: every line through the centroid halves it)."""
-    per_row = w // (dash + gap)
-    rows = params.MAX_RUNS // per_row
+def parts_frame(n, size=190.0):
+    """A W x H frame of n plates of the given size in a grid, at different angles."""
+    cols = math.ceil(math.sqrt(n))
+    rows = math.ceil(n / cols)
+    places = [Placement("plate", (k % cols + 0.5) * W / cols + 0.27, (k // cols + 0.5) * H / rows + 0.19,
+                        37.0 + 21.0 * k, size) for k in range(n)]
+    return render(Scene(W, H, places))[0]
+
+
+def worst_case_frame(params, w, h):
+    """A w x h frame of MAX_PARTS upright bars that share the MAX_RUNS runs, placed symmetrically about the
+    frame centre (rectangles: centrosymmetric, so that every line through a centroid halves its part)."""
+    n = params.MAX_PARTS
+    pitch = w // n
+    dash, rows = pitch * 5 // 8, params.MAX_RUNS // n
     img = np.zeros((h, w), np.uint8)
-    x0 = (w - per_row * (dash + gap) + gap) // 2
+    x0 = (w - n * pitch + pitch - dash) // 2
     y0 = (h - rows) // 2
-    for k in range(per_row):
-        img[y0:y0 + rows, x0 + k * (dash + gap):x0 + k * (dash + gap) + dash] = 255
+    for k in range(n):
+        img[y0:y0 + rows, x0 + k * pitch:x0 + k * pitch + dash] = 255
     return img
 
 

@@ -3,6 +3,7 @@
 
     python -m lirs.synth [--target NAME ...] [--seeds 1,2,3]     utilisation and Fmax of the core
     python -m lirs.synth --target ice40-hx8k --params 64,64,256,1  the same at MAX_W,MAX_H,MAX_RUNS,N_LINES
+                                                                   (and MAX_PARTS, a fifth value)
     python -m lirs.synth --bitstream [--core-mhz 75]             ULX3S bitstream build/synth/ulx3s/ulx3s.bit
 
 Every target runs Yosys (`synth_ecp5` / `synth_ice40`) then nextpnr in build/synth/<target>/ (yosys.log,
@@ -13,7 +14,7 @@ except for the bitstream, which must meet the PLL's clock.
 
 Results merge into build/synth/summary.json and build/synth/summary.md (a run replaces only its own
 targets). summary.json: {"tools": {tool: version}, "targets": {NAME: {
-    "family", "device" (nextpnr device arguments), "top", "params" {MAX_W, MAX_H, MAX_RUNS, N_LINES},
+    "family", "device" (nextpnr device arguments), "top", "params" {MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS} (those the top declares),
     "out_of_context", "freq_target_mhz", "command" (reproduces the entry),
     "status": "pass" | "timing_fail" | "no_fit" | "error", "error" (first nextpnr/Yosys error or null),
     "fmax_mhz" {clock: MHz, best seed}, "seed", "seeds" [{"seed", "fmax_mhz" {clock: MHz}}],
@@ -59,6 +60,7 @@ class Target:
     extra: list = field(default_factory=list)      # sources beside rtl/*.v
     synth_opts: str = ""                           # extra synth_<family> options
     defines: list = field(default_factory=list)    # Verilog macros beside LIRS_<FAMILY>
+    takes: tuple = tuple(vars(Params()))           # the core parameters the top declares
 
 
 TARGETS = {
@@ -67,10 +69,10 @@ TARGETS = {
     "ice40-hx8k": Target("ice40", ["--hx8k", "--package", "ct256"], "lirs_synth_top", 50, extra=[THIN_TOP]),
     # VGA-sized: 640x480, 1024 runs, at VGA's pixel clock
     "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 25, extra=[THIN_TOP],
-                         params=dict(MAX_W=640, MAX_H=480, MAX_RUNS=1024, N_LINES=2), synth_opts=" -dsp -spram",
+                         params=dict(MAX_W=640, MAX_H=480, MAX_RUNS=1024, N_LINES=2, MAX_PARTS=8), synth_opts=" -dsp -spram",
                          defines=["LIRS_SPRAM"]),
     # the two stages alone (ports out of context): their own paths, without the line-table read between them
-    "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150),
+    "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150, takes=("MAX_W", "MAX_H", "MAX_RUNS")),
     "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_frame", 150),
 }
 DEFAULT_TARGETS = ["ecp5-25k", "ecp5-25k-8", "ice40-hx8k", "ice40-up5k"]
@@ -243,7 +245,7 @@ def nextpnr(family, device, netlist, freq, seed, log, extra=()):
 def synth_target(name, t, seeds, command, hierarchy=False):
     folder = OUT / name
     (ROOT / folder).mkdir(parents=True, exist_ok=True)
-    params = {**vars(Params()), **t.params}
+    params = {k: v for k, v in {**vars(Params()), **t.params}.items() if k in t.takes}
     entry = dict(family=t.family, device=t.device, top=t.top, params=params,
                  out_of_context=t.family == "ecp5", freq_target_mhz=t.freq,
                  command=command,
@@ -330,13 +332,14 @@ def markdown(summary):
         v = r["resources"].get(key)
         return f"{v['used']} / {v['available']}" if v and v["available"] else str(v["used"]) if v else "-"
 
-    lines = ["| target | top | MAX_W x MAX_H, MAX_RUNS, N_LINES | LUT | FF | block RAM | DSP | Fmax (MHz) | "
+    lines = ["| target | top | MAX_W x MAX_H, MAX_RUNS, N_LINES, MAX_PARTS | LUT | FF | block RAM | DSP | Fmax (MHz) | "
              "target (MHz) | status |", "|---|---|---|---:|---:|---:|---:|---:|---:|---|"]
     for name, r in summary["targets"].items():
         p = r["params"]
         fmax = ", ".join(f"{f:.1f}" if len(r["fmax_mhz"]) == 1 else f"{c} {f:.1f}" for c, f in r["fmax_mhz"].items())
         top = r["top"] + (" (out of context)" if r["out_of_context"] else "")
-        lines.append(f"| {name} | {top} | {p['MAX_W']}x{p['MAX_H']}, {p['MAX_RUNS']}, {p['N_LINES']} | "
+        shape = ", ".join(str(p[k]) for k in ("MAX_RUNS", "N_LINES", "MAX_PARTS") if k in p)
+        lines.append(f"| {name} | {top} | {p['MAX_W']}x{p['MAX_H']}, {shape} | "
                      f"{res(r, 'luts')} | {res(r, 'ffs')} | {res(r, 'bram')} | {res(r, 'dsp')} | {fmax or '-'} | "
                      f"{r['freq_target_mhz']:g} | {r['status']}{': ' + r['error'] if r['error'] else ''} |")
     lines += ["", "Critical paths (slowest clock of each target):", ""]
@@ -377,7 +380,7 @@ def main(argv=None):
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--target", action="append", choices=list(TARGETS), help="default: all")
     ap.add_argument("--seeds", default="1", help="nextpnr placer seeds, e.g. 1,2,3; the best is reported")
-    ap.add_argument("--params", metavar="W,H,RUNS,LINES", help="core parameters instead of the target's")
+    ap.add_argument("--params", metavar="W,H,RUNS,LINES[,PARTS]", help="core parameters instead of the target's")
     ap.add_argument("--hierarchy", action="store_true",
                     help="also synthesise without flattening and report the cells of every module")
     ap.add_argument("--bitstream", action="store_true", help="build the ULX3S bitstream instead")
@@ -395,7 +398,8 @@ def main(argv=None):
                                                                                  if seeds != [1] else "")
                 if args.params:
                     p = Params(*(int(v) for v in args.params.split(",")))
-                    name, t = f"{base}-{p.MAX_W}x{p.MAX_H}-r{p.MAX_RUNS}-l{p.N_LINES}", replace(t, params=vars(p))
+                    name = f"{base}-{p.MAX_W}x{p.MAX_H}-r{p.MAX_RUNS}-l{p.N_LINES}-p{p.MAX_PARTS}"
+                    t = replace(t, params=vars(p))
                 options += " --hierarchy" if args.hierarchy else ""
                 entries[name] = synth_target(name, t, seeds, f"python -m lirs.synth --target {base}{options}",
                                              args.hierarchy)

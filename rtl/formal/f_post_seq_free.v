@@ -2,7 +2,8 @@
 `default_nettype none
 // A free post_seq for rtl/formal/post_frame.sby: the program's writes, reads and walks' timing are any
 // values, and only its event order is kept (post_frame.lst main, per frame: take_frame,
-// free_descriptor, any walks, release_table, send_record; each event holds until ev_ready). This
+// free_descriptor, label_parts, then per record take_part, any walks and send_record, then
+// release_table; each event holds until ev_ready). This
 // module replaces rtl/post/post_seq.v in that check, so the check covers every program with that order.
 module post_seq #(
     parameter PROG_DEPTH = 512,
@@ -28,8 +29,8 @@ module post_seq #(
     input  wire [9:0]  ext_wa,
     input  wire [15:0] ext_wd
 );
-    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_WALK_OV = 3'd2, E_WALK = 3'd3, E_RELEASE = 3'd4,
-                     E_SEND = 3'd5;
+    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_LABEL = 3'd2, E_PART = 3'd3, E_WALK_OV = 3'd4,
+                     E_WALK = 3'd5, E_RELEASE = 3'd6, E_SEND = 3'd7;
     (* anyseq *) reg [9:0]  f_in_addr;
     (* anyseq *) reg        f_we;
     (* anyseq *) reg [9:0]  f_addr;
@@ -45,24 +46,29 @@ module post_seq #(
 
     reg f_past = 1'b0;
     always @(posedge clk) f_past <= 1'b1;
-    reg [1:0] f_phase;                        // 0 take, 1 free, 2 walks or release, 3 send
+    // 0 take, 1 free, 2 label, 3 take_part, 4 walks or send, 5 take_part or release
+    reg [2:0] f_phase;
     wire      done = ev_valid && ev_ready;
     always @(posedge clk)
-        if (rst) f_phase <= 2'd0;
+        if (rst) f_phase <= 3'd0;
         else if (done)
             case (ev_code)
-                E_TAKE:    f_phase <= 2'd1;
-                E_FREE:    f_phase <= 2'd2;
-                E_RELEASE: f_phase <= 2'd3;
-                E_SEND:    f_phase <= 2'd0;
+                E_TAKE:    f_phase <= 3'd1;
+                E_FREE:    f_phase <= 3'd2;
+                E_LABEL:   f_phase <= 3'd3;
+                E_PART:    f_phase <= 3'd4;
+                E_SEND:    f_phase <= 3'd5;
+                E_RELEASE: f_phase <= 3'd0;
                 default:   f_phase <= f_phase;
             endcase
     always @(*) if (ev_valid)
         case (f_phase)
-            2'd0: assume(ev_code == E_TAKE);
-            2'd1: assume(ev_code == E_FREE);
-            2'd2: assume(ev_code == E_WALK_OV || ev_code == E_WALK || ev_code == E_RELEASE);
-            default: assume(ev_code == E_SEND);
+            3'd0: assume(ev_code == E_TAKE);
+            3'd1: assume(ev_code == E_FREE);
+            3'd2: assume(ev_code == E_LABEL);
+            3'd3: assume(ev_code == E_PART);
+            3'd4: assume(ev_code == E_WALK_OV || ev_code == E_WALK || ev_code == E_SEND);
+            default: assume(ev_code == E_PART || ev_code == E_RELEASE);
         endcase
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(ev_valid && !ev_ready))
         assume(ev_valid && $stable(ev_code));

@@ -49,6 +49,11 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .MAX_PARTS(MAX_PARTS)) u_check ();
 
     // ---------------------------------------------------------------- entry RAM and kept list
+    reg  [RW-1:0] j;                               // the pass's run
+    reg  [XW-1:0] ja, jb;                          // run j (connect)
+    reg           in_line;                         // line0 / cur_y hold the line of the last run seen
+    reg  [YW-1:0] cur_y;
+    reg  [AW-1:0] x, rj, p;                        // entry addresses: x the find's run, or the root
     reg           e_we;
     reg  [AW-1:0] e_wa, e_ra;
     reg  [EW-1:0] e_wd;
@@ -58,8 +63,26 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
     reg  [AW-1:0] rt_a1, rt_a2;                     // the lookup's address beside the RAM's latency
     always @(posedge clk) {rt_a2, rt_a1} <= {rt_a1, rt_addr};
     assign rt_root = e_q[EW-1] ? rt_a2 : e_q[AW-1:0];
-    wire          e_root = e_q[EW-1];
-    wire [AW-1:0] e_link = e_q[AW-1:0];            // key of a root, else parent or root
+    // the passes read both RAMs a cycle later still, from registers: no RAM output reaches the state
+    reg  [EW-1:0] e_r;
+    reg  [TW-1:0] tb_r;
+    // and the comparisons the passes branch on come registered beside them (their other operands hold
+    // while a read waits)
+    reg           link_j, link_x, link_p, r_before, r_touch, r_ynew, r_yadj;
+    wire [YW-1:0] d_y = tb_data[2*XW +: YW];
+    wire [XW-1:0] d_xb = tb_data[XW +: XW], d_xa = tb_data[0 +: XW];
+    always @(posedge clk) begin
+        {e_r, tb_r} <= {e_q, tb_data};
+        link_j   <= e_q[AW-1:0] == j[AW-1:0];
+        link_x   <= e_q[AW-1:0] == x;
+        link_p   <= e_q[AW-1:0] == p;
+        r_before <= {1'b0, d_xb} + 1'b1 < {1'b0, ja};     // the run ends before run j's pixels
+        r_touch  <= {1'b0, d_xa} <= {1'b0, jb} + 1'b1;    // ... starts no later than one past run j
+        r_ynew   <= !in_line || d_y != cur_y;
+        r_yadj   <= in_line && d_y == cur_y + 1'b1;
+    end
+    wire          e_root = e_r[EW-1];
+    wire [AW-1:0] e_link = e_r[AW-1:0];            // key of a root, else parent or root
 
     reg           k_we;
     reg  [KW-1:0] k_wa;
@@ -77,30 +100,26 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                      L_RUN = 5'd17, L_GOT = 5'd18, L_GOT_R = 5'd19, L_CHECK = 5'd20;
     reg  [4:0]    st, ret;
     reg  [1:0]    wait_n;
-    reg  [RW-1:0] j, k, i, pe, line0;             // run indices: j the pass's run; connect: k and i on line y - 1
-    reg  [AW-1:0] x, rj, p;                        // entry addresses: x the find's run, or the root
+    reg  [RW-1:0] k, i, pe, line0;                // run indices: connect: k and i on line y - 1
     reg  [RW-1:0] n_specks, n_dropped;             // at most MAX_RUNS parts
     assign specks  = {{(16 - RW){1'b0}}, n_specks};
     assign dropped = {{(16 - RW){1'b0}}, n_dropped};
-    reg           in_line;                         // line0 / cur_y hold the line of the last run seen
-    reg  [YW-1:0] cur_y;
-    reg  [XW-1:0] ja, jb;                          // run j (connect)
     reg  [XW:0]   len;
     reg  [EW-2:0] er;                              // area and key of root r
+    reg           er_j;                            // er's key is run j
     wire [15:0]   er_area = er[AW +: 16];
     wire [AW-1:0] er_key = er[AW-1:0];
-    wire [YW-1:0] t_y = tb_data[2*XW +: YW];
-    wire [XW-1:0] t_xb = tb_data[XW +: XW], t_xa = tb_data[0 +: XW];
+    wire [YW-1:0] t_y = tb_r[2*XW +: YW];
+    wire [XW-1:0] t_xb = tb_r[XW +: XW], t_xa = tb_r[0 +: XW];
     wire [XW:0]   t_len = {1'b0, t_xb} - {1'b0, t_xa} + 1'b1;
     wire [15:0]   t_area = {{(15 - XW){1'b0}}, t_len};
     wire [16:0]   sum = {1'b0, er_area} + {{(16 - XW){1'b0}}, len};
-    wire          new_line = !in_line || t_y != cur_y;
 
     task read(input [RW-1:0] ta, input [AW-1:0] ea, input [4:0] then);
         begin
             tb_addr <= ta;
             e_ra    <= ea;
-            wait_n  <= 2'd1;                       // the data two cycles after the address
+            wait_n  <= 2'd2;                       // the data registered three cycles after the address
             ret     <= then;
             st      <= WAIT;
         end
@@ -143,8 +162,8 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             C_GOT_RUN: begin
                 ja <= t_xa;
                 jb <= t_xb;
-                if (new_line) begin                // line y - 1 is the last line when it is adjacent
-                    i       <= (in_line && t_y == cur_y + 1'b1) ? line0 : j;
+                if (r_ynew) begin                  // line y - 1 is the last line when it is adjacent
+                    i       <= r_yadj ? line0 : j;
                     pe      <= j;
                     line0   <= j;
                     cur_y   <= t_y;
@@ -155,19 +174,19 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 st <= C_ADV;
             end
             C_ADV: if (i == pe) st <= C_NEXT_K; else read(i, e_ra, C_GOT_ADV);
-            C_GOT_ADV: if ({1'b0, t_xb} + 1'b1 < {1'b0, ja}) begin      // ends before j: before every later run
+            C_GOT_ADV: if (r_before) begin            // ends before j: before every later run
                 i  <= i + 1'b1;
                 st <= C_ADV;
             end else begin
                 k  <= i;
                 st <= C_TOUCH;
             end
-            C_TOUCH: if ({1'b0, t_xa} <= {1'b0, jb} + 1'b1) begin     // run k (in tb_data) touches run j
+            C_TOUCH: if (r_touch) begin               // run k (in tb_r) touches run j
                 x  <= k[AW-1:0];
                 st <= C_FIND;
             end else st <= C_NEXT_K;
-            C_FIND: read(tb_addr, x, C_GOT_P);    // tb_data keeps run k
-            C_GOT_P: if (e_link == x) st <= C_UNION;
+            C_FIND: read(tb_addr, x, C_GOT_P);    // tb_r keeps run k
+            C_GOT_P: if (link_x) st <= C_UNION;
                      else begin
                          p <= e_link;
                          read(tb_addr, e_link, C_GOT_PP);
@@ -175,7 +194,7 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             C_GOT_PP: begin                        // path halving: x's parent becomes its grandparent
                 write(x, {1'b0, 16'd0, e_link});
                 x  <= e_link;
-                st <= (e_link == p) ? C_UNION : C_FIND;
+                st <= link_p ? C_UNION : C_FIND;
             end
             C_UNION: begin                         // x: the root of run k; the later root joins the earlier
                 if (x < rj) write(rj, {1'b0, 16'd0, x});
@@ -199,12 +218,12 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             end else read(j, j[AW-1:0], S_GOT);
             S_GOT: begin
                 len <= t_len;
-                if (new_line) begin
+                if (r_ynew) begin
                     line0   <= j;
                     cur_y   <= t_y;
                     in_line <= 1'b1;
                 end
-                if (e_link == j[AW-1:0]) begin         // a root: its own first run
+                if (link_j) begin                      // a root: its own first run
                     write(j[AW-1:0], {1'b1, t_area, j[AW-1:0]});
                     j  <= j + 1'b1;
                     st <= S_RUN;
@@ -217,12 +236,12 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 x <= e_root ? p : e_link;
                 write(j[AW-1:0], {1'b0, 16'd0, e_root ? p : e_link});
                 if (e_root) begin
-                    er <= e_q[EW-2:0];
+                    er <= e_r[EW-2:0];
                     st <= S_UPDATE;
                 end else read(tb_addr, e_link, S_GOT_R);
             end
             S_GOT_R: begin
-                er <= e_q[EW-2:0];
+                er <= e_r[EW-2:0];
                 st <= S_UPDATE;
             end
             S_UPDATE: begin                        // run j is its part's first on this line unless the key is
@@ -235,22 +254,24 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 done <= 1'b1;
                 st   <= IDLE;
             end else read(j, j[AW-1:0], L_GOT);
-            L_GOT: begin                           // tb_data keeps run j until L_CHECK
+            L_GOT: begin                           // tb_r keeps run j until L_CHECK
                 if (e_root) begin
-                    x  <= j[AW-1:0];
-                    er <= e_q[EW-2:0];
-                    st <= L_CHECK;
+                    x    <= j[AW-1:0];
+                    er   <= e_r[EW-2:0];
+                    er_j <= link_j;
+                    st   <= L_CHECK;
                 end else begin
                     x <= e_link;
                     read(tb_addr, e_link, L_GOT_R);
                 end
             end
             L_GOT_R: begin
-                er <= e_q[EW-2:0];
-                st <= L_CHECK;
+                er   <= e_r[EW-2:0];
+                er_j <= link_j;
+                st   <= L_CHECK;
             end
             default: begin                         // L_CHECK
-                if (er_key == j[AW-1:0]) begin
+                if (er_j) begin
                     if (er_area < min_blob) n_specks <= n_specks + 1'b1;
                     else if (parts != PMAX) begin
                         k_we  <= 1'b1;

@@ -310,7 +310,8 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             default: mom_step = {K_END, 18'd0};
         endcase
     endfunction
-    wire [19:0] cur = mom_step(me);
+    reg  [19:0] cur;                               // mom_step(me), registered with me: no decode before the multiplier
+    wire [19:0] cur_next = mom_step(me + 1'b1);
     wire [1:0]  c_kind = cur[19:18];
     wire [3:0]  c_a = cur[17:14];
     wire [4:0]  c_b = cur[13:9];
@@ -472,6 +473,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 ma1 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{XW{1'b0}}, 1'b1} : {1'b0, rd_q[0 +: XW]};
                 ma2 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{(XW + 1){1'b0}}, 1'b1} : {rd_q[0 +: XW], 1'b0} - 1'b1;
                 me  <= 6'd0;
+                cur <= mom_step(6'd0);
                 mph <= 2'd0;
                 if (b_runs == {RW{1'b0}} || rd_q[0 +: XW] < bx_min) bx_min <= rd_q[0 +: XW];
                 if (b_runs == {RW{1'b0}} || rd_q[XW +: XW] > bx_max) bx_max <= rd_q[XW +: XW];
@@ -486,13 +488,17 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                         read_run(1'b0);
                         st <= W_AREAD;
                     end
-                    K_KEEP: me <= me + 1'b1;           // its product lands in two cycles
+                    K_KEEP: begin                    // its product lands in two cycles
+                        me  <= me + 1'b1;
+                        cur <= cur_next;
+                    end
                     K_REG: if (can_issue) begin
                         o_go <= 1'b1;   // OP_GEN
                         {g_x, g_n} <= c_mom;
                         g_k   <= {32'd0, c_reg};
                         g_sub <= 1'b0;
                         me    <= me + 1'b1;
+                        cur   <= cur_next;
                     end
                     default: mph <= 2'd1;            // K_TERM: its product is issued
                 endcase
@@ -508,6 +514,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                     g_k   <= c_x2 ? {31'd0, p_hold, 1'b0} : {32'd0, p_hold};
                     g_sub <= c_sub;
                     me    <= me + 1'b1;
+                    cur   <= cur_next;
                     mph   <= 2'd0;
                 end
             endcase

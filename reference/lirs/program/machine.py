@@ -19,6 +19,7 @@ from ..fixed.parts import part_label
 from ..fixed.post import overlap as mirror_overlap
 
 MASK = 0xFFFF
+MAX_STEPS = 2_000_000                    # per record: a program that runs longer does not finish
 
 
 class MachineError(Exception):
@@ -141,9 +142,9 @@ class Machine:
         self.desc = self.descriptor(descriptor_fields(fd, params))
         self.labels = self.descriptor(part_counts(pds[0]), "part")
         self.kept = [pd for pd in pds if pd.count]
-        return self.run()
+        return self.run(MAX_STEPS * len(pds))
 
-    def run(self, max_steps=2_000_000):
+    def run(self, max_steps=MAX_STEPS):
         """Run one call of main, a frame; the words of every record it sends."""
         self.records = []
         self.record = self.buffer()

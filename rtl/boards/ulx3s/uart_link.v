@@ -6,7 +6,7 @@
 //   'R' ADDR                register read; the board answers 'V' D0 D1 D2 D3
 //   'F' W0 W1 H0 H1 PIXELS  a frame of W x H pixel bytes, row by row: SOF on the first, EOL on every W-th
 //   'X'                     reset the core (registers to their reset values, frame counter to 0)
-// Board to host: 'V' + 4 bytes (read reply), 'D' + 34 words of 4 bytes (one record per frame). A record
+// Board to host: 'V' + 4 bytes (read reply), 'D' + 36 words of 4 bytes (a record per part). A record
 // in progress is finished before a reply is sent. A command left incomplete for TIMEOUT clocks is
 // abandoned (the host resynchronises by pausing). The host keeps at most two frames without a record
 // and one read without a reply, and resets only when nothing is in flight; then no byte ever waits

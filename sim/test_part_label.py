@@ -20,6 +20,7 @@ from lirs.fixed.parts import part_label
 from lirs.fixed.stream import FrameCtrl
 
 SOURCES = ["../sim/tb_part_label.v", "post/part_label.v", "sdp_ram.v", "lirs_check_params.v"]
+CYCLES_PER_RUN = 96                      # the labelling's bound per run of the table
 
 
 def params():
@@ -73,7 +74,7 @@ async def label(dut, p, fd):
     await RisingEdge(dut.clk)
     dut.start.value = 0
     await RisingEdge(dut.clk)
-    bound = 64 * len(y) + 16
+    bound = CYCLES_PER_RUN * len(y) + 16
     cycles = 1
     while dut.done.value == 0:
         await RisingEdge(dut.clk)

@@ -38,7 +38,7 @@ KINDS = ["plate", "blob", "empty", "too_small", "centrosymmetric", "isotropic", 
          "parts_full"]
 OUTCOMES = ["empty", "too_small", "centrosymmetric", "isotropic", "no_split", "table_full", "parts_full"]
 CLOCK_NS = 10
-LABEL_CYCLES = 64                        # part_label: at most this per run of the table (sim/test_part_label.py)
+LABEL_CYCLES = 96                        # part_label: at most this per run of the table (sim/test_part_label.py)
 MOMENT_CYCLES = 300                      # a moments pass: at most this per run of the table (sim/test_table_walk.py)
 
 

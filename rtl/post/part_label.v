@@ -66,20 +66,18 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
     // the passes read both RAMs a cycle later still, from registers: no RAM output reaches the state
     reg  [EW-1:0] e_r;
     reg  [TW-1:0] tb_r;
-    // and the comparisons the passes branch on come registered beside them (their other operands hold
-    // while a read waits)
+    always @(posedge clk) {e_r, tb_r} <= {e_q, tb_data};
+    // and the comparisons the passes branch on, from those registers a cycle later (their other
+    // operands hold while a read waits, and the RAMs' outputs while their addresses do)
     reg           link_j, link_x, link_p, r_before, r_touch, r_ynew, r_yadj;
-    wire [YW-1:0] d_y = tb_data[2*XW +: YW];
-    wire [XW-1:0] d_xb = tb_data[XW +: XW], d_xa = tb_data[0 +: XW];
     always @(posedge clk) begin
-        {e_r, tb_r} <= {e_q, tb_data};
-        link_j   <= e_q[AW-1:0] == j[AW-1:0];
-        link_x   <= e_q[AW-1:0] == x;
-        link_p   <= e_q[AW-1:0] == p;
-        r_before <= {1'b0, d_xb} + 1'b1 < {1'b0, ja};     // the run ends before run j's pixels
-        r_touch  <= {1'b0, d_xa} <= {1'b0, jb} + 1'b1;    // ... starts no later than one past run j
-        r_ynew   <= !in_line || d_y != cur_y;
-        r_yadj   <= in_line && d_y == cur_y + 1'b1;
+        link_j   <= e_r[AW-1:0] == j[AW-1:0];
+        link_x   <= e_r[AW-1:0] == x;
+        link_p   <= e_r[AW-1:0] == p;
+        r_before <= {1'b0, tb_r[XW +: XW]} + 1'b1 < {1'b0, ja};     // the run ends before run j's pixels
+        r_touch  <= {1'b0, tb_r[0 +: XW]} <= {1'b0, jb} + 1'b1;     // ... starts no later than one past it
+        r_ynew   <= !in_line || tb_r[2*XW +: YW] != cur_y;
+        r_yadj   <= in_line && tb_r[2*XW +: YW] == cur_y + 1'b1;
     end
     wire          e_root = e_r[EW-1];
     wire [AW-1:0] e_link = e_r[AW-1:0];            // key of a root, else parent or root
@@ -119,7 +117,7 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
         begin
             tb_addr <= ta;
             e_ra    <= ea;
-            wait_n  <= 2'd2;                       // the data registered three cycles after the address
+            wait_n  <= 2'd3;                       // data and comparisons four cycles after the address
             ret     <= then;
             st      <= WAIT;
         end

@@ -218,8 +218,11 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     wire [31:0]   px, py;
     wire [15:0]   mom_a, mom_b;                    // the moments pass's operands
     wire          in_mom = (st == W_MOM);
-    mult16 u_mx (.clk(clk), .a(in_mom ? mom_a : {{(15 - XW){1'b0}}, m_s}),
-                 .b(in_mom ? mom_b : {{(15 - XW){1'b0}}, m_n}), .p(px));
+    reg           mo;                              // the pass is a moments pass
+    reg  [15:0]   mop_a, mop_b;                    // the moments pass's operands, registered
+    always @(posedge clk) {mop_a, mop_b} <= {mom_a, mom_b};
+    mult16 u_mx (.clk(clk), .a(mo ? mop_a : {{(15 - XW){1'b0}}, m_s}), .b(mo ? mop_b : {{(15 - XW){1'b0}}, m_n}),
+                 .p(px));
     mult16 u_my (.clk(clk), .a({{(16 - YW){1'b0}}, ay}), .b({{(15 - XW){1'b0}}, m_n}), .p(py));
     // merge, from registers compared the cycle before: B on A's row, B ending before A (it leaves), the
     // common part's length
@@ -243,9 +246,9 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     // y (2b + 1), y (2a' + 1); then the terms, each product of 16 x 16 bits added (or subtracted) into its
     // moment at a limb offset, one operation each, in an order that never puts two on one moment in a
     // row (a fence waits for the write of the one before).
-    reg           mo;                              // the pass is a moments pass
     reg  [5:0]    me;                              // W_MOM: the step
-    reg  [1:0]    mph;                             // a term's product: issued, in flight, held, added
+    reg  [2:0]    mph;                             // a product's operands registered, issued, in flight,
+                                                   // held, added (a kept one lands two cycles after its issue)
     reg  [XW:0]   mn, mu, mb1, ma1;                // n, a + b, b + 1, a' + 1
     reg  [XW-1:0] ma0;                             // a'
     reg  [XW+1:0] mb2, ma2;                        // 2b + 1, 2a' + 1
@@ -325,21 +328,50 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     wire [31:0] gaw = {{(30 - XW - YW){1'b0}}, r_ga};
     wire [31:0] fbw = {{(32 - 2 * XW){1'b0}}, r_fb};
     wire [31:0] faw = {{(32 - 2 * XW){1'b0}}, r_fa};
-    assign mom_a = (c_a == 4'd1) ? {{(15 - XW){1'b0}}, mu} : (c_a == 4'd2) ? {{(16 - YW){1'b0}}, ay} :
-                   (c_a == 4'd3) ? {{(16 - XW){1'b0}}, axb} : (c_a == 4'd4) ? {{(16 - XW){1'b0}}, ma0} :
-                   (c_a == 4'd5) ? y2w[15:0] : (c_a == 4'd6) ? y2w[31:16] : (c_a == 4'd7) ? fbw[15:0] :
-                   (c_a == 4'd8) ? fbw[31:16] : (c_a == 4'd9) ? faw[15:0] : (c_a == 4'd10) ? faw[31:16] : 16'd0;
-    assign mom_b = (c_b == 5'd1) ? {{(15 - XW){1'b0}}, mn} : (c_b == 5'd2) ? {{(16 - YW){1'b0}}, ay} :
-                   (c_b == 5'd3) ? {{(15 - XW){1'b0}}, mb1} : (c_b == 5'd4) ? {{(15 - XW){1'b0}}, ma1} :
-                   (c_b == 5'd5) ? {{(14 - XW){1'b0}}, mb2} : (c_b == 5'd6) ? {{(14 - XW){1'b0}}, ma2} :
-                   (c_b == 5'd7) ? s1w[15:0] : (c_b == 5'd8) ? s1w[31:16] : (c_b == 5'd9) ? ynw[15:0] :
-                   (c_b == 5'd10) ? ynw[31:16] : (c_b == 5'd11) ? gbw[15:0] : (c_b == 5'd12) ? gbw[31:16] :
-                   (c_b == 5'd13) ? gaw[15:0] : (c_b == 5'd14) ? gaw[31:16] : (c_b == 5'd15) ? fbw[15:0] :
-                   (c_b == 5'd16) ? fbw[31:16] : (c_b == 5'd17) ? faw[15:0] : (c_b == 5'd18) ? faw[31:16] : 16'd0;
+    // the operands a step names (case: a flat multiplexer), registered before the multiplier
+    reg  [15:0] sel_a, sel_b;
+    always @* begin
+        case (c_a)
+            4'd1:    sel_a = {{(15 - XW){1'b0}}, mu};
+            4'd2:    sel_a = {{(16 - YW){1'b0}}, ay};
+            4'd3:    sel_a = {{(16 - XW){1'b0}}, axb};
+            4'd4:    sel_a = {{(16 - XW){1'b0}}, ma0};
+            4'd5:    sel_a = y2w[15:0];
+            4'd6:    sel_a = y2w[31:16];
+            4'd7:    sel_a = fbw[15:0];
+            4'd8:    sel_a = fbw[31:16];
+            4'd9:    sel_a = faw[15:0];
+            4'd10:   sel_a = faw[31:16];
+            default: sel_a = 16'd0;
+        endcase
+        case (c_b)
+            5'd1:    sel_b = {{(15 - XW){1'b0}}, mn};
+            5'd2:    sel_b = {{(16 - YW){1'b0}}, ay};
+            5'd3:    sel_b = {{(15 - XW){1'b0}}, mb1};
+            5'd4:    sel_b = {{(15 - XW){1'b0}}, ma1};
+            5'd5:    sel_b = {{(14 - XW){1'b0}}, mb2};
+            5'd6:    sel_b = {{(14 - XW){1'b0}}, ma2};
+            5'd7:    sel_b = s1w[15:0];
+            5'd8:    sel_b = s1w[31:16];
+            5'd9:    sel_b = ynw[15:0];
+            5'd10:   sel_b = ynw[31:16];
+            5'd11:   sel_b = gbw[15:0];
+            5'd12:   sel_b = gbw[31:16];
+            5'd13:   sel_b = gaw[15:0];
+            5'd14:   sel_b = gaw[31:16];
+            5'd15:   sel_b = fbw[15:0];
+            5'd16:   sel_b = fbw[31:16];
+            5'd17:   sel_b = faw[15:0];
+            5'd18:   sel_b = faw[31:16];
+            default: sel_b = 16'd0;
+        endcase
+    end
+    assign mom_a = sel_a;
+    assign mom_b = sel_b;
     // a kept product lands two cycles on (mult16's registers)
     reg  [3:0]  t1, t2;
     always @(posedge clk) begin
-        {t2, t1} <= {t1, (in_mom && mph == 2'd0 && c_kind == K_KEEP) ? c_dst : 4'd0};
+        {t2, t1} <= {t1, (in_mom && mph == 3'd1 && c_kind == K_KEEP) ? c_dst : 4'd0};
         case (t2)
             R_S1: r_s1 <= px[2 * XW + 1:1];
             R_Y2: r_y2 <= px[2 * YW - 1:0];
@@ -474,7 +506,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 ma2 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{(XW + 1){1'b0}}, 1'b1} : {rd_q[0 +: XW], 1'b0} - 1'b1;
                 me  <= 6'd0;
                 cur <= mom_step(6'd0);
-                mph <= 2'd0;
+                mph <= 3'd0;
                 if (b_runs == {RW{1'b0}} || rd_q[0 +: XW] < bx_min) bx_min <= rd_q[0 +: XW];
                 if (b_runs == {RW{1'b0}} || rd_q[XW +: XW] > bx_max) bx_max <= rd_q[XW +: XW];
                 if (b_runs == {RW{1'b0}}) by_min <= rd_q[2 * XW +: YW];
@@ -483,54 +515,61 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             end
             // the run's moments: the steps of mom_step
             W_MOM: case (mph)
-                2'd0: case (c_kind)
+                3'd0: case (c_kind)
                     K_END: begin
                         read_run(1'b0);
                         st <= W_AREAD;
                     end
-                    K_KEEP: begin                    // its product lands in two cycles
-                        me  <= me + 1'b1;
-                        cur <= cur_next;
-                    end
-                    K_REG: if (can_issue) begin
-                        o_go <= 1'b1;   // OP_GEN
-                        {g_x, g_n} <= c_mom;
+                    K_REG: begin                     // the operands whether it issues or not: o_go
+                        {g_x, g_n} <= c_mom;         // takes them only the cycle after
                         g_k   <= {32'd0, c_reg};
                         g_sub <= 1'b0;
-                        me    <= me + 1'b1;
-                        cur   <= cur_next;
+                        if (can_issue) begin
+                            o_go <= 1'b1;   // OP_GEN
+                            me   <= me + 1'b1;
+                            cur  <= cur_next;
+                        end
                     end
-                    default: mph <= 2'd1;            // K_TERM: its product is issued
+                    default: mph <= 3'd1;            // K_KEEP, K_TERM: the operands are registered
                 endcase
-                2'd1: mph <= 2'd2;
-                2'd2: begin
+                3'd1: if (c_kind == K_KEEP) begin    // issued: it lands in two cycles
+                    me  <= me + 1'b1;
+                    cur <= cur_next;
+                    mph <= 3'd0;
+                end else mph <= 3'd2;                // K_TERM: issued
+                3'd2: mph <= 3'd3;
+                3'd3: begin
                     p_hold <= px;
-                    mph    <= 2'd3;
+                    mph    <= 3'd4;
                 end
-                default: if (can_issue && (!c_fence || quiet)) begin
-                    o_go <= 1'b1;   // OP_GEN
+                default: begin
                     g_x   <= c_mom[12:3] + {8'd0, c_off};
                     g_n   <= c_mom[2:0] - {1'b0, c_off};
                     g_k   <= c_x2 ? {31'd0, p_hold, 1'b0} : {32'd0, p_hold};
                     g_sub <= c_sub;
-                    me    <= me + 1'b1;
-                    cur   <= cur_next;
-                    mph   <= 2'd0;
+                    if (can_issue && (!c_fence || quiet)) begin
+                        o_go <= 1'b1;   // OP_GEN
+                        me   <= me + 1'b1;
+                        cur  <= cur_next;
+                        mph  <= 3'd0;
+                    end
                 end
             endcase
             // the part's box and run count, one operation each
-            W_BOX: if (can_issue) begin
-                step  <= step + 3'd1;
-                o_go  <= step != 3'd5;   // OP_GEN
+            W_BOX: begin
                 g_sub <= 1'b0;
                 case (step)
                     3'd0: {g_x, g_n, g_k} <= {V_XMIN[9:0], V_XMIN_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_min}};
                     3'd1: {g_x, g_n, g_k} <= {V_XMAX[9:0], V_XMAX_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_max}};
                     3'd2: {g_x, g_n, g_k} <= {V_YMIN[9:0], V_YMIN_LIMBS[2:0], {{(64 - YW){1'b0}}, by_min}};
                     3'd3: {g_x, g_n, g_k} <= {V_YMAX[9:0], V_YMAX_LIMBS[2:0], {{(64 - YW){1'b0}}, by_max}};
-                    3'd4: {g_x, g_n, g_k} <= {V_N_RUNS[9:0], V_N_RUNS_LIMBS[2:0], {{(64 - RW){1'b0}}, b_runs}};
-                    default: st <= W_FINISH;
+                    default: {g_x, g_n, g_k} <= {V_N_RUNS[9:0], V_N_RUNS_LIMBS[2:0], {{(64 - RW){1'b0}}, b_runs}};
                 endcase
+                if (can_issue) begin
+                    step <= step + 3'd1;
+                    o_go <= step != 3'd5;   // OP_GEN
+                    if (step == 3'd5) st <= W_FINISH;
+                end
             end
             // a row on: r -= rc; if that borrowed: r += D (on r: after its write); q -= qc + borrow
             W_DDA: if (!d_init) begin

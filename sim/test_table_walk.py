@@ -2,7 +2,8 @@
 """table_walk against the machine's model of a pass (lirs.program.machine.walk_pass): every variable the
 walk leaves in the register file, limb for limb, for the lines and mirror centres the program computes on
 drawn parts and on frames of several parts (the walk sees the whole table and picks the part's runs by
-their roots), and for random DDA states far from any part; and its moments pass (take_part) against
+their roots; each pass after the part's moments pass, which bounds the next ones), and for random DDA
+states far from any part; and its moments pass (take_part) against
 machine.part_fields on every part of those frames."""
 
 import os
@@ -108,6 +109,7 @@ async def passes_equal_the_model(dut):
     count = 24 if simlib.level() == "quick" else 200
     for k, (table, roots, root, part, v, ov) in enumerate(passes(rng, p, count)):
         want = walk_pass(part, v, ov)
+        await run_pass(dut, p, table, roots, root, {}, False, moments=True)   # the part's runs end there
         got = await run_pass(dut, p, table, roots, root, v, ov)
         assert got == want, f"pass {k}: {[(n, got[n], want[n]) for n in want if got[n] != want[n]]}"
     dut._log.info(f"{count} passes equal the model")

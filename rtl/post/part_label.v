@@ -50,6 +50,9 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
 
     // ---------------------------------------------------------------- entry RAM and kept list
     reg  [RW-1:0] j;                               // the pass's run
+    reg           j_end, j_ne, nr_zero;            // j == n_runs; j + 1 == n_runs and n_runs == 0,
+    always @(posedge clk)                          //   registered: j is steady a cycle before it steps
+        {j_ne, nr_zero} <= {j + 1'b1 == n_runs, n_runs == {RW{1'b0}}};
     reg  [XW-1:0] ja, jb;                          // run j (connect)
     reg           in_line;                         // line0 / cur_y hold the line of the last run seen
     reg  [YW-1:0] cur_y;
@@ -122,6 +125,18 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             st      <= WAIT;
         end
     endtask
+    task first_j;
+        begin
+            j     <= {RW{1'b0}};
+            j_end <= nr_zero;
+        end
+    endtask
+    task next_j;
+        begin
+            j     <= j + 1'b1;
+            j_end <= j_ne;
+        end
+    endtask
     task write(input [AW-1:0] a, input [EW-1:0] d);
         begin
             e_we <= 1'b1;
@@ -146,14 +161,15 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 n_specks  <= {RW{1'b0}};
                 n_dropped <= {RW{1'b0}};
                 j         <= {RW{1'b0}};
+                j_end     <= n_runs == {RW{1'b0}};  // n_runs may come with start (then held)
                 in_line   <= 1'b0;
                 st        <= C_RUN;
             end
             WAIT: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
                   else st <= ret;
             // connect: run j, then the runs of line y - 1 from i on that it touches
-            C_RUN: if (j == n_runs) begin
-                j       <= {RW{1'b0}};
+            C_RUN: if (j_end) begin
+                first_j;
                 in_line <= 1'b0;
                 st      <= S_RUN;
             end else read(j, e_ra, C_GOT_RUN);
@@ -201,17 +217,17 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 k  <= k + 1'b1;
                 if (k + 1'b1 != pe) read(k + 1'b1, e_ra, C_TOUCH);
                 else begin
-                    j  <= j + 1'b1;
+                    next_j;
                     st <= C_RUN;
                 end
             end
             C_NEXT_K: begin
-                j  <= j + 1'b1;
+                next_j;
                 st <= C_RUN;
             end
             // stats: roots final, each root's area and key
-            S_RUN: if (j == n_runs) begin
-                j  <= {RW{1'b0}};
+            S_RUN: if (j_end) begin
+                first_j;
                 st <= L_RUN;
             end else read(j, j[AW-1:0], S_GOT);
             S_GOT: begin
@@ -223,7 +239,7 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                 end
                 if (link_j) begin                      // a root: its own first run
                     write(j[AW-1:0], {1'b1, t_area, j[AW-1:0]});
-                    j  <= j + 1'b1;
+                    next_j;
                     st <= S_RUN;
                 end else begin
                     p <= e_link;
@@ -244,11 +260,11 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
             end
             S_UPDATE: begin                        // run j is its part's first on this line unless the key is
                 write(x, {1'b1, sum[16] ? 16'hffff : sum[15:0], (er_key >= line0[AW-1:0]) ? er_key : j[AW-1:0]});
-                j  <= j + 1'b1;
+                next_j;
                 st <= S_RUN;
             end
             // select: the parts in order, at their key runs
-            L_RUN: if (j == n_runs) begin
+            L_RUN: if (j_end) begin
                 done <= 1'b1;
                 st   <= IDLE;
             end else read(j, j[AW-1:0], L_GOT);
@@ -278,7 +294,7 @@ module part_label (clk, rst, start, n_runs, min_blob, runs_full, y_f, done, tb_a
                         parts <= parts + 1'b1;
                     end else n_dropped <= n_dropped + 1'b1;
                 end
-                j  <= j + 1'b1;
+                next_j;
                 st <= L_RUN;
             end
         endcase

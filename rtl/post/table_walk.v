@@ -3,7 +3,8 @@
 // table_walk (SPEC 4.5): one pass over a part's runs in the frame's line table, on the post-frame
 // engine's register file (the engine waits meanwhile and lends it both read ports and its write port).
 // The part is the runs whose root (part_label's lookup, beside each run read) is part_root, its first
-// run: a pass starts there and skips the other parts' runs.
+// run: a pass starts there and skips the other parts' runs. The part's moments pass (take_part) comes
+// first and notes its last run; the passes after it end there (side B, backwards, starts there).
 //
 // A pass splits the runs by one candidate line. The runs come in stream order (rows ascending); the
 // DDA of the line, q = floor(K_y / D), r = K_y - q D in the variables walk_q and walk_r, starts at the
@@ -191,10 +192,20 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     reg  [RW:0]   pb;                              // next B run + 1 (0: none left)
     reg  [RW-1:0] pbm;                             // pb - 1: the next B run's address
     reg         rd_b;                              // the read in flight is side B's
-    reg         a_end, b_left;                     // pa = n_runs, pb != 0 (registered: no compare in
-    always @(posedge clk) begin                    // front of the walk's decisions)
-        a_end  <= (pa == n_runs);
-        b_left <= (pb != {(RW + 1){1'b0}});
+    wire [RW-1:0]      first;                       // part_root as a run index (RW is AW or AW + 1)
+    generate
+        if (RW > AW) begin : idx_msb
+            assign first = {1'b0, part_root};
+        end else begin : idx_same
+            assign first = part_root;
+        end
+    endgenerate
+    reg  [RW-1:0] p_end;                           // one past the part's last run (its moments pass)
+    reg  [RW-1:0] a_lim;                           // where side A ends: n_runs, or p_end after that pass
+    reg         a_end, b_left;                     // pa = a_lim, pb beyond the part's first run
+    always @(posedge clk) begin                    //   (registered: no compare in front of the decisions)
+        a_end  <= (pa == a_lim);
+        b_left <= (pb != {1'b0, first});
     end
     assign rd_addr = rd_b ? pbm : pa;
     reg  [YW-1:0] ay, dy;                          // the A run's row, the DDA's row
@@ -215,6 +226,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     reg  signed [CW:0]   n_p;
     reg           z;
     reg  [XW:0]   m_s, m_n;
+    reg           m_nz;                        // m_n != 0, registered with it
     wire [31:0]   px, py;
     wire [15:0]   mom_a, mom_b;                    // the moments pass's operands
     wire          in_mom = (st == W_MOM);
@@ -246,7 +258,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     // y (2b + 1), y (2a' + 1); then the terms, each product of 16 x 16 bits added (or subtracted) into its
     // moment at a limb offset, one operation each, in an order that never puts two on one moment in a
     // row (a fence waits for the write of the one before).
-    reg  [5:0]    me;                              // W_MOM: the step
+    reg  [5:0]    me1;                             // W_MOM: the step after the current one
     reg  [2:0]    mph;                             // a product's operands registered, issued, in flight,
                                                    // held, added (a kept one lands two cycles after its issue)
     reg  [XW:0]   mn, mu, mb1, ma1;                // n, a + b, b + 1, a' + 1
@@ -313,8 +325,8 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             default: mom_step = {K_END, 18'd0};
         endcase
     endfunction
-    reg  [19:0] cur;                               // mom_step(me), registered with me: no decode before the multiplier
-    wire [19:0] cur_next = mom_step(me + 1'b1);
+    reg  [19:0] cur;                               // the step, registered: no decode before the multiplier
+    wire [19:0] cur_next = mom_step(me1);          // (from a counter one ahead: no adder before the table)
     wire [1:0]  c_kind = cur[19:18];
     wire [3:0]  c_a = cur[17:14];
     wire [4:0]  c_b = cur[13:9];
@@ -421,17 +433,8 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     // the run read, registered here once more (three cycles after the address): the bank multiplexer
     // behind the block RAMs gets a clock of its own
     reg  [YW+2*XW-1:0] rd_q;
-    reg  [AW-1:0]      rt_q;
-    always @(posedge clk) {rd_q, rt_q} <= {rd_data, rd_root};
-    wire               other = rt_q != part_root;   // the run read belongs to another part
-    wire [RW-1:0]      first;                       // part_root as a run index (RW is AW or AW + 1)
-    generate
-        if (RW > AW) begin : idx_msb
-            assign first = {1'b0, part_root};
-        end else begin : idx_same
-            assign first = part_root;
-        end
-    endgenerate
+    reg                other;                       // the run read belongs to another part
+    always @(posedge clk) {rd_q, other} <= {rd_data, rd_root != part_root};
 
     // q (three limbs) held to [-1, 2^XW]
     reg  signed [CW-1:0] res_q;                    // the result as a q (three limbs), held to [-1, 2^XW]
@@ -448,9 +451,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             W_IDLE: if (start) begin
                 done   <= 1'b0;
                 ov     <= with_overlap;
-                pa     <= first;                            // the part's first run
-                pb     <= {1'b0, n_runs};
-                pbm    <= n_runs - 1'b1;
+                pa     <= first;                            // the part's first run ..
+                a_lim  <= moments ? n_runs : p_end;           // .. to its last (after its moments pass)
+                pb     <= {1'b0, p_end};
+                pbm    <= p_end - 1'b1;
                 b_v    <= 1'b0;
                 cmp_n  <= 2'd0;
                 d_init <= 1'b0;
@@ -494,6 +498,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             end else begin
                 {ay, axb, axa} <= rd_q;
                 pa   <= pa + 1'b1;
+                if (mo) p_end <= pa + 1'b1;
                 step <= 3'd0;
                 st   <= mo ? W_MOM : W_DDA;
                 // the moments pass: the run's values and the box
@@ -504,7 +509,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 ma0 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {XW{1'b0}} : rd_q[0 +: XW] - 1'b1;
                 ma1 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{XW{1'b0}}, 1'b1} : {1'b0, rd_q[0 +: XW]};
                 ma2 <= (rd_q[0 +: XW] == {XW{1'b0}}) ? {{(XW + 1){1'b0}}, 1'b1} : {rd_q[0 +: XW], 1'b0} - 1'b1;
-                me  <= 6'd0;
+                me1 <= 6'd1;
                 cur <= mom_step(6'd0);
                 mph <= 3'd0;
                 if (b_runs == {RW{1'b0}} || rd_q[0 +: XW] < bx_min) bx_min <= rd_q[0 +: XW];
@@ -526,14 +531,14 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                         g_sub <= 1'b0;
                         if (can_issue) begin
                             o_go <= 1'b1;   // OP_GEN
-                            me   <= me + 1'b1;
+                            me1  <= me1 + 1'b1;
                             cur  <= cur_next;
                         end
                     end
                     default: mph <= 3'd1;            // K_KEEP, K_TERM: the operands are registered
                 endcase
                 3'd1: if (c_kind == K_KEEP) begin    // issued: it lands in two cycles
-                    me  <= me + 1'b1;
+                    me1 <= me1 + 1'b1;
                     cur <= cur_next;
                     mph <= 3'd0;
                 end else mph <= 3'd2;                // K_TERM: issued
@@ -549,7 +554,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                     g_sub <= c_sub;
                     if (can_issue && (!c_fence || quiet)) begin
                         o_go <= 1'b1;   // OP_GEN
-                        me   <= me + 1'b1;
+                        me1  <= me1 + 1'b1;
                         cur  <= cur_next;
                         mph  <= 3'd0;
                     end
@@ -618,7 +623,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                         n_p <= p_hi - sxa + 1;
                         m_s <= axa + p_hi[XW:0];
                     end
-                    3'd2: m_n <= n_p[CW] ? {(XW + 1){1'b0}} : n_p[XW:0];
+                    3'd2: begin
+                        m_n  <= n_p[CW] ? {(XW + 1){1'b0}} : n_p[XW:0];
+                        m_nz <= !n_p[CW] && n_p[XW:0] != {(XW + 1){1'b0}};
+                    end
                     3'd3, 3'd4: ;
                     default: begin
                         step <= 3'd0;
@@ -630,9 +638,9 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             W_ACC: if (can_issue) begin
                 step <= step + 3'd1;
                 case (step)
-                    3'd0: if (m_n != 0) o_go <= 1'b1;   // OP_NP
-                    3'd1: if (m_n != 0) o_go <= 1'b1;   // OP_XP2
-                    3'd2: if (m_n != 0) o_go <= 1'b1;   // OP_YP
+                    3'd0: if (m_nz) o_go <= 1'b1;   // OP_NP
+                    3'd1: if (m_nz) o_go <= 1'b1;   // OP_XP2
+                    3'd2: if (m_nz) o_go <= 1'b1;   // OP_YP
                     3'd3: if (z) o_go <= 1'b1;   // OP_NZ
                     3'd4: if (z) o_go <= 1'b1;   // OP_XZ
                     3'd5: if (z) o_go <= 1'b1;   // OP_YZ
@@ -667,14 +675,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 end
             end
             W_BREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
-            else if (other) begin                   // the next B run, or none left: the next A run
+            else if (other) begin                   // the next B run (the part's first is its own)
                 pb  <= pb - 1'b1;
                 pbm <= pbm - 1'b1;
-                read_run(pb != {{RW{1'b0}}, 1'b1});
-                if (pb == {{RW{1'b0}}, 1'b1}) begin
-                    cmp_n <= 2'd0;
-                    st    <= W_AREAD;
-                end
+                read_run(1'b1);
             end else begin
                 by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_q[2*XW +: YW]});
                 bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[XW +: XW]});

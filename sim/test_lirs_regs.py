@@ -42,6 +42,11 @@ def params():
                      for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")})
 
 
+
+def config_word(p):
+    """The CONFIG register of a core with parameters p (rtl/lirs_regs.v)."""
+    return p.XW | p.YW << 4 | p.RW << 8 | p.N_LINES << 16 | VERSION << 24
+
 class Bench:
     def __init__(self, dut, rng):
         self.dut, self.rng = dut, rng
@@ -75,8 +80,7 @@ class Bench:
         if name == "ID":
             return REGS["ID"][2]
         if name == "CONFIG":
-            p = params()
-            return p.XW | p.YW << 4 | p.RW << 8 | p.N_LINES << 16 | VERSION << 24
+            return config_word(params())
         if name == "CAPACITY":
             p = params()
             return p.MAX_PARTS | p.MAX_RUNS << 16

@@ -19,6 +19,7 @@ from lirs.fixed.layout import RECORD_WORDS, REGS
 from lirs.fixed.params import Params
 from lirs import synth
 from stream_tb import make_rng
+from test_lirs_regs import config_word
 from test_post_frame import latency_bound
 
 CORE = [str(simlib.REPO / s) for s in synth.CORE_SOURCES]
@@ -128,10 +129,6 @@ def leds(dut):
     return dict(running=v >> 1 & 1, error=v >> 4 & 1, records=v >> 5)
 
 
-def config_word(p):
-    return p.XW | p.YW << 4 | p.RW << 8 | p.N_LINES << 16 | 1 << 24
-
-
 @cocotb.test()
 async def frames_and_registers(dut):
     """Random frames and configurations, 1-pixel frames, FRAME_H = 0 and a core reset: every record
@@ -144,15 +141,18 @@ async def frames_and_registers(dut):
     events += frame_events(one, {"THRESHOLD": 100, "MIN_AREA": 0}) * 3
     # FRAME_H = 0: each frame closes at the next start of frame, the last one only at the reset
     blob = np.where(np.add.outer(np.arange(9), np.arange(13)) % 5 < 3, 180, 20).astype(np.uint8)
-    events += frame_events(blob, {"FRAME_H": 0}) * 2 + [("reset",)] + frame_events(blob.T.copy())
+    last = [("reset",)] + frame_events(blob.T.copy())     # its diagonal stripes are parts of their own
+    events += frame_events(blob, {"FRAME_H": 0}) * 2 + last
     expected, _ = run_events("fixed", events, Params())
+    since_reset = len(run_events("fixed", last, Params())[0])
     got = await host.run_bounded(events)
     assert len(got) == len(expected)
     for i, (g, e) in enumerate(zip(got, expected)):
         assert g == e, f"record {i}: words {[k for k in range(len(e)) if g[k] != e[k]]} differ"
     assert await host.read("ID") == ID
     assert await host.read("CONFIG") == config_word(Params())
-    assert await host.read("FRAMES") == 1                  # records since the last reset
+    assert since_reset > 1
+    assert await host.read("FRAMES") == since_reset        # records since the last reset
     assert await host.read("FRAME_H") == blob.shape[1]
     await host.send(encode_write("THRESHOLD", 0x1234567))
     assert await host.read("THRESHOLD") == 0x67            # 8-bit register

@@ -9,6 +9,7 @@ far corner and far from the origin (stream_tb.edge_masks), frames of 0 to MAX_PA
 every fault of SPEC 3.1 (fault_cases), all back to back. LIRS_SEED replays a run.
 """
 
+import copy
 import itertools
 import os
 
@@ -198,9 +199,17 @@ async def reset_while_a_record_leaves(dut):
     expected = []
 
     def frame():
-        h, w = (int(rng.integers(6, min(32, n) + 1)) for n in (p.MAX_H, p.MAX_W))
-        regs = random_config(rng, p, h)
-        return frame_events(gray_frame(rng, random_part(rng, w, h), regs), regs)
+        """A frame that gives the model one record (the counts below are per frame)."""
+        while True:
+            h, w = (int(rng.integers(6, min(32, n) + 1)) for n in (p.MAX_H, p.MAX_W))
+            regs = random_config(rng, p, h)
+            events = frame_events(gray_frame(rng, random_part(rng, w, h), regs), regs)
+            trial = copy.deepcopy(model)
+            for ev in events:
+                if ev[0] == "write":
+                    trial.write(ev[1], ev[2])
+            if len(trial.feed(*events[-1][1:])) == 1:
+                return events
 
     async def play(events, beats=None):
         """Register writes and beats (the first `beats` of them if given) to the core and the model."""

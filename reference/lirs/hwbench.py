@@ -34,6 +34,8 @@ OUT = ROOT / "build" / "hwbench"
 SUMMARY = ROOT / "build" / "synth" / "summary.json"
 W, H = 1628, 1236
 BACK_TO_BACK = 4
+# (w, h, parts, runs) of the worst cases, None: MAX_PARTS, MAX_RUNS
+WORST_CASES = ((640, 480, None, None), (W, H, None, None), (640, 480, 4, 256), (W, H, None, 3072))
 PART_SIZES = (40, 100, 200, 400, 700, 1000)       # longest extent of the plate, pixels
 SUMMARY_RE = re.compile(r"(\d+) records, (\d+) beats in (\d+) cycles \((\d+) input stalls\), ([\d.]+) Mbeat/s")
 
@@ -82,26 +84,36 @@ def rows(summary_path=SUMMARY):
     row(f"{BACK_TO_BACK} back-to-back frames: input cycles per frame", int(per_frame) if per_frame.is_integer()
         else round(per_frame, 1), "cycles", cmd)
 
-    # the throughput's worst case: a full table of runs in MAX_PARTS parts that every candidate line cuts
-    # into equal halves, so that every table pass runs for every part
-    for w, h in ((640, 480), (W, H)):
-        img = worst_case_frame(Params(), w, h)
+    # the throughput's worst case: parts whose runs interleave row by row and that every candidate line
+    # cuts into equal halves, so that every table pass runs for every part; a full table, and the
+    # largest ones that hold
+    p = Params()
+    for w, h, n, runs in WORST_CASES:
+        img = worst_case_frame(n or p.MAX_PARTS, runs or p.MAX_RUNS, w, h)
         beats = frame_events(img, regs)
-        cmd, s, recs = harness(f"worst_case_{w}x{h}", beats + [beats[-1]] * (BACK_TO_BACK - 1))
+        name = f"worst_case_{w}x{h}_parts{n or p.MAX_PARTS}_runs{runs or p.MAX_RUNS}"
+        cmd, s, recs = harness(name, beats + [beats[-1]] * (BACK_TO_BACK - 1))
         per = [r for r in recs if r[0]["frame_id"] == 0]
-        what = f"{BACK_TO_BACK} back-to-back {w}x{h} frames, each {len(per)} parts of {per[0][0]['n_runs']} runs " \
-               f"(a full table), every candidate line walked"
+        each = per[0][0]["n_runs"]
+        table = "a full table" if not runs else f"{len(per) * each} runs"
+        what = f"{BACK_TO_BACK} back-to-back {w}x{h} frames, each {len(per)} parts of {each} runs ({table}), " \
+               "every candidate line walked"
         row(f"{what}: input stalls", s["stalls"], "cycles", cmd)
         row(f"the same: post-frame latency to the last record (the frame time is {img.size} cycles)",
             per[-1][1], "cycles", cmd)
 
-    # latency per part: MAX_PARTS plates of about 190 px (the size of parts that share a frame)
-    cmd, s, recs = harness("parts", frame_events(parts_frame(Params().MAX_PARTS), regs))
+    # MAX_PARTS plates of about 190 px (the size of parts that share a frame): latency per part, and
+    # back to back
+    beats = frame_events(parts_frame(p.MAX_PARTS), regs)
+    cmd, s, recs = harness("parts", beats + [beats[-1]] * (BACK_TO_BACK - 1))
+    recs = [r for r in recs if r[0]["frame_id"] == 0]
     lats = [lat for _, lat in recs]
-    row(f"{len(recs)} plates of 190 px in one {W}x{H} frame: post-frame latency to the first / last record",
-        f"{lats[0]} / {lats[-1]}", "cycles", cmd)
+    row(f"{len(recs)} plates of 190 px ({sum(f['n_runs'] for f, _ in recs)} runs) in one {W}x{H} frame: "
+        "post-frame latency to the first / last record", f"{lats[0]} / {lats[-1]}", "cycles", cmd)
     row("the same: cycles per part after the first", round((lats[-1] - lats[0]) / max(1, len(lats) - 1)),
         "cycles", cmd)
+    row(f"the same, {BACK_TO_BACK} frames back to back: input stalls", s["stalls"], "cycles", cmd)
+
 
     events = []
     for size in PART_SIZES:
@@ -134,12 +146,11 @@ def parts_frame(n, size=190.0):
     return render(Scene(W, H, places))[0]
 
 
-def worst_case_frame(params, w, h):
-    """A w x h frame of MAX_PARTS upright bars that share the MAX_RUNS runs, placed symmetrically about the
+def worst_case_frame(n, runs, w, h):
+    """A w x h frame of n upright bars side by side that share `runs` runs, placed symmetrically about the
     frame centre (rectangles: centrosymmetric, so that every line through a centroid halves its part)."""
-    n = params.MAX_PARTS
     pitch = w // n
-    dash, rows = pitch * 5 // 8, params.MAX_RUNS // n
+    dash, rows = pitch * 5 // 8, runs // n
     img = np.zeros((h, w), np.uint8)
     x0 = (w - n * pitch + pitch - dash) // 2
     y0 = (h - rows) // 2

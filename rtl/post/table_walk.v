@@ -186,12 +186,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                      W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8, W_MOM = 4'd9, W_BOX = 4'd10;
     reg  [3:0]  st;
     reg  [2:0]  step;                              // the operation within a state
-    reg  [1:0]  wait_n;
     reg         ov;
     reg  [RW-1:0] pa;                              // next A run
     reg  [RW:0]   pb;                              // next B run + 1 (0: none left)
     reg  [RW-1:0] pbm;                             // pb - 1: the next B run's address
-    reg         rd_b;                              // the read in flight is side B's
     wire [RW-1:0]      first;                       // part_root as a run index (RW is AW or AW + 1)
     generate
         if (RW > AW) begin : idx_msb
@@ -202,12 +200,19 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     endgenerate
     reg  [RW-1:0] p_end;                           // one past the part's last run (its moments pass)
     reg  [RW-1:0] a_lim;                           // where side A ends: n_runs, or p_end after that pass
-    reg         a_end, b_left;                     // pa = a_lim, pb beyond the part's first run
-    always @(posedge clk) begin                    //   (registered: no compare in front of the decisions)
-        a_end  <= (pa == a_lim);
-        b_left <= (pb != {1'b0, first});
+    reg         b_left;                            // pb beyond the part's first run (registered)
+    always @(posedge clk) b_left <= (pb != {1'b0, first});
+    // the scan: in W_AREAD (ascending) and W_BREAD (descending) the walk reads a run a cycle at sa and
+    // decides on each one three cycles on (rd_q, other below), with its address and, on side A, whether
+    // that was the side's end: a run of another part costs one cycle
+    reg  [RW-1:0] sa, s_a0, s_a1, s_a2;
+    reg  [2:0]    s_v, s_e;                        // reads in flight; their address was a_lim
+    wire          scan = (st == W_AREAD) || (st == W_BREAD);
+    always @(posedge clk) begin
+        {s_a2, s_a1, s_a0} <= {s_a1, s_a0, sa};
+        s_e <= {s_e[1:0], sa == a_lim};
     end
-    assign rd_addr = rd_b ? pbm : pa;
+    assign rd_addr = sa;
     reg  [YW-1:0] ay, dy;                          // the A run's row, the DDA's row
     reg  [XW-1:0] axa, axb;
     reg           b_v;                             // side B holds a run, mirrored:
@@ -424,10 +429,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             default: op_of = OP_OVERLAP;
         endcase
     endfunction
-    task read_run(input side_b);
+    task read_run(input [RW-1:0] addr);            // a scan from addr (nothing in flight)
         begin
-            rd_b   <= side_b;
-            wait_n <= 2'd3;
+            sa  <= addr;
+            s_v <= 3'd0;
         end
     endtask
     // the run read, registered here once more (three cycles after the address): the bank multiplexer
@@ -444,6 +449,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     always @(posedge clk) begin
         o_go <= 1'b0;
         o_id <= op_of(st, step);
+        s_v  <= {s_v[1:0], scan};
         if (rst) begin
             st   <= W_IDLE;
             done <= 1'b1;
@@ -461,7 +467,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 step   <= 3'd0;
                 mo     <= moments;
                 b_runs <= {RW{1'b0}};
-                if (moments) read_run(1'b0);
+                if (moments) read_run(first);
                 st     <= moments ? W_AREAD : W_INIT;
             end
             // the DDA's q and r of the first row, and the mirror centre: loads, one after the other
@@ -483,22 +489,20 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                     end else step <= step;
                     default: if (fin) begin
                         cy2 <= res[0][YW:0];
-                        read_run(1'b0);
+                        read_run(pa);
                         st  <= W_AREAD;
                     end else step <= step;
                 endcase
             end
-            W_AREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
-            else if (a_end) begin
+            W_AREAD: if (s_v[2] && s_e[2]) begin
                 step <= 3'd0;
                 st   <= mo ? W_BOX : W_FINISH;
-            end else if (other) begin
-                pa <= pa + 1'b1;
-                read_run(1'b0);
+            end else if (!s_v[2] || other) begin
+                sa <= sa + 1'b1;
             end else begin
                 {ay, axb, axa} <= rd_q;
-                pa   <= pa + 1'b1;
-                if (mo) p_end <= pa + 1'b1;
+                pa   <= s_a2 + 1'b1;
+                if (mo) p_end <= s_a2 + 1'b1;
                 step <= 3'd0;
                 st   <= mo ? W_MOM : W_DDA;
                 // the moments pass: the run's values and the box
@@ -522,7 +526,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             W_MOM: case (mph)
                 3'd0: case (c_kind)
                     K_END: begin
-                        read_run(1'b0);
+                        read_run(pa);
                         st <= W_AREAD;
                     end
                     K_REG: begin                     // the operands whether it issues or not: o_go
@@ -648,7 +652,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                         step <= 3'd0;
                         if (ov) st <= W_MERGE;
                         else begin
-                            read_run(1'b0);
+                            read_run(pa);
                             st <= W_AREAD;
                         end
                     end
@@ -657,35 +661,32 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             // merge: a B run ending before the A run leaves, adding their common part; one on the row
             // reaching past it adds its common part and stays for the next A run
             W_MERGE: if (!b_v && b_left) begin
-                read_run(1'b1);
+                read_run(pbm);
                 st <= W_BREAD;
             end else if (b_v && cmp_n != 2'd3) begin
                 cmp_n <= cmp_n + 2'd1;                                  // the comparisons settle
             end else if (!b_v || !(b_before || b_same)) begin
                 cmp_n <= 2'd0;
-                read_run(1'b0);
+                read_run(pa);
                 st <= W_AREAD;
             end else if (quiet) begin
                 if (c_add) o_go <= 1'b1;   // OP_OVERLAP
                 cmp_n <= 2'd0;
                 if (b_before) b_v <= 1'b0;
                 else begin
-                    read_run(1'b0);
+                    read_run(pa);
                     st <= W_AREAD;
                 end
             end
-            W_BREAD: if (wait_n != 2'd0) wait_n <= wait_n - 2'd1;
-            else if (other) begin                   // the next B run (the part's first is its own)
-                pb  <= pb - 1'b1;
-                pbm <= pbm - 1'b1;
-                read_run(1'b1);
+            W_BREAD: if (!s_v[2] || other) begin       // the next B run (the part's first is its own)
+                sa <= sa - 1'b1;
             end else begin
                 by  <= $signed({1'b0, cy2}) - $signed({2'b00, rd_q[2*XW +: YW]});
                 bxa <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[XW +: XW]});
                 bxb <= $signed({1'b0, cx2}) - $signed({2'b00, rd_q[0 +: XW]});
                 b_v <= 1'b1;
-                pb  <= pb - 1'b1;
-                pbm <= pbm - 1'b1;
+                pb  <= {1'b0, s_a2};
+                pbm <= s_a2 - 1'b1;
                 st  <= W_MERGE;
             end
             default: if (quiet) begin                                  // W_FINISH: the writes are done

@@ -100,7 +100,9 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     wire        in_flight = u_busy || l_v != 4'd0 || rf_we || r_v;
     // an operation may start once the last one is issued, on the variable just written once that is done
     wire        can_issue = !u_busy && !o_go;
-    wire        quiet = !in_flight && !o_go;
+    reg         quiet_r;                           // nothing in flight the cycle before: then nothing is
+    always @(posedge clk) quiet_r <= !in_flight && !o_go;   // now either but an o_go of that cycle
+    wire        quiet = quiet_r && !o_go;
     always @(posedge clk) begin
         fin <= 1'b0;
         if (rst) begin

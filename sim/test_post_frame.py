@@ -299,7 +299,8 @@ async def records_match_model(dut):
     bench = Bench(dut, p, rng)
     await bench.start()
     fc = FrameCtrl(p)
-    count = 2 if simlib.level() == "quick" else 10
+    # the largest set's full-table and too-many-parts frames take millions of cycles each
+    count = 2 if simlib.level() == "quick" or p.MAX_RUNS * p.MAX_PARTS > 1 << 20 else 10
     kinds = [k for k in KINDS for _ in range(count)] + rng.choices(["plate", "blob"], k=4 * count)
     rng.shuffle(kinds)
     frames = [make_frame(rng, fc, p, kind, rng.choice([12, 40, 100, 600])) for kind in kinds]

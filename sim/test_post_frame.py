@@ -305,6 +305,12 @@ async def records_match_model(dut):
     rng.shuffle(kinds)
     frames = [make_frame(rng, fc, p, kind, rng.choice([12, 40, 100, 600])) for kind in kinds]
     seen = set().union(*(outcomes(fd, p) for fd in frames))
+    for kind in OUTCOMES:                  # a kind whose frames missed its outcome: more of them, bounded
+        for _ in range(20):
+            if kind in seen or (kind == "parts_full" and p.MAX_RUNS <= p.MAX_PARTS):
+                break
+            frames.append(make_frame(rng, fc, p, kind, rng.choice([12, 40, 100, 600])))
+            seen |= outcomes(frames[-1], p)
     records = sum(len(part_label(fd, p)) for fd in frames)
     dut._log.info(f"{len(frames)} frames, {records} records, flags seen: {sorted(seen)}")
 

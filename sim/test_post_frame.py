@@ -181,8 +181,15 @@ class RecordSink:
     def __init__(self, dut, rng, pause=0.4):
         self.dut, self.rng, self.pause = dut, rng, pause
         self.records = []
+        self.cut = False                                     # a reset since the record's last word
         dut.m_axis_rec_tready.value = 0
         cocotb.start_soon(self.run())
+        cocotb.start_soon(self.watch_reset())
+
+    async def watch_reset(self):
+        while True:
+            await RisingEdge(self.dut.rst)
+            self.cut = True
 
     async def run(self):
         dut, words = self.dut, []
@@ -192,13 +199,13 @@ class RecordSink:
             await FallingEdge(dut.clk)
             dut.m_axis_rec_tready.value = int(self.rng.random() >= self.pause)
             await RisingEdge(dut.clk)
-            if dut.m_axis_rec_tready.value == 1 and dut.m_axis_rec_tvalid.value == 1:
+            if self.cut or dut.rst.value == 1:               # a record cut by a reset (even one that came
+                words, self.cut = [], False                  #   while tvalid was low) is abandoned
+            if dut.rst.value == 0 and dut.m_axis_rec_tready.value == 1 and dut.m_axis_rec_tvalid.value == 1:
                 words.append(int(dut.m_axis_rec_tdata.value))
                 if dut.m_axis_rec_tlast.value == 1:
                     self.records.append(words)
                     words = []
-            if dut.rst.value == 1:                           # a record cut by a reset is abandoned
-                words = []
 
     async def recv(self, cycles):
         for _ in range(cycles // 64 + 1):

@@ -57,7 +57,7 @@ bitstream: $(STAMP)
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --bitstream
 
 formal: $(STAMP)
-	$(HDL_ENV) LIRS_FORMAL=full $(BIN)/pytest -q tests/test_formal.py
+	$(HDL_ENV) LIRS_FORMAL=full $(BIN)/pytest -q --timeout 3600 tests/test_formal.py
 
 lint: $(STAMP)
 	$(HDL_ENV) $(BIN)/pytest -q tests/test_rtl_tools.py

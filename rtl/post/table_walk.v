@@ -190,7 +190,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     reg  [2:0]  step;                              // the operation within a state
     reg         ov;
     reg  [RW-1:0] pa;                              // next A run
-    reg  [RW:0]   pb;                              // next B run + 1 (0: none left)
+    reg  [RW:0]   pb;                              // next B run + 1 (the part's first: none left)
     reg  [RW-1:0] pbm;                             // pb - 1: the next B run's address
     wire [RW-1:0]      first;                       // part_root as a run index (RW is AW or AW + 1)
     generate
@@ -235,11 +235,11 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     reg  [XW:0]   m_s, m_n;
     reg           m_nz;                        // m_n != 0, registered with it
     wire [31:0]   px, py;
-    wire [15:0]   mom_a, mom_b;                    // the moments pass's operands
+    reg  [15:0]   sel_a, sel_b;                    // the moments pass's operands (the step's, below)
     wire          in_mom = (st == W_MOM);
     reg           mo;                              // the pass is a moments pass
     reg  [15:0]   mop_a, mop_b;                    // the moments pass's operands, registered
-    always @(posedge clk) {mop_a, mop_b} <= {mom_a, mom_b};
+    always @(posedge clk) {mop_a, mop_b} <= {sel_a, sel_b};
     mult16 u_mx (.clk(clk), .a(mo ? mop_a : {{(15 - XW){1'b0}}, m_s}), .b(mo ? mop_b : {{(15 - XW){1'b0}}, m_n}),
                  .p(px));
     mult16 u_my (.clk(clk), .a({{(16 - YW){1'b0}}, ay}), .b({{(15 - XW){1'b0}}, m_n}), .p(py));
@@ -348,7 +348,6 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     wire [31:0] fbw = {{(32 - 2 * XW){1'b0}}, r_fb};
     wire [31:0] faw = {{(32 - 2 * XW){1'b0}}, r_fa};
     // the operands a step names (case: a flat multiplexer), registered before the multiplier
-    reg  [15:0] sel_a, sel_b;
     always @* begin
         case (c_a)
             4'd1:    sel_a = {{(15 - XW){1'b0}}, mu};
@@ -385,8 +384,6 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             default: sel_b = 16'd0;
         endcase
     end
-    assign mom_a = sel_a;
-    assign mom_b = sel_b;
     // a kept product lands two cycles on (mult16's registers)
     reg  [3:0]  t1, t2;
     always @(posedge clk) begin

@@ -3,7 +3,7 @@
 `ifndef LIRS_LAYOUT_VH
 `define LIRS_LAYOUT_VH
 
-`define LIRS_LAYOUT_VERSION 2
+`define LIRS_LAYOUT_VERSION 3
 `define LIRS_RECORD_WORDS 36
 
 `define LIRS_FLAG_EMPTY 0  // the frame keeps no part: its one record has every derived field 0
@@ -19,6 +19,7 @@
 `define LIRS_FLAG_TRUNCATED 10  // start of frame arrived before FRAME_H lines were complete
 `define LIRS_FLAG_PARTS_FULL 11  // the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
 `define LIRS_FLAG_RUNS_FULL 12  // the frame had more than MAX_RUNS runs: the parts after the line table's last run are not seen
+`define LIRS_FLAG_REMC_RANGE 13  // REMC on, but the part lies where the correction leaves its range (w < 1/4, or |e| > 1/8 across the part): the part is measured uncorrected
 
 `define LIRS_REG_CTRL 8'h00  // rw: bit 0 POLARITY: 0 part = (g >= THRESHOLD), 1 part = (g < THRESHOLD)
 `define LIRS_REG_CTRL_RESET 32'h0
@@ -68,7 +69,7 @@
 `define LIRS_REG_STATUS 8'h50  // ro: bit 0 a frame is streaming, bit 1 the post-frame engine is busy
 `define LIRS_REG_STATUS_RESET 32'h0
 `define LIRS_REG_STATUS_WIDTH 2
-`define LIRS_REG_CAPACITY 8'h54  // ro: [7:0] MAX_PARTS, [31:16] MAX_RUNS
+`define LIRS_REG_CAPACITY 8'h54  // ro: [7:0] MAX_PARTS, [8] REMC, [31:16] MAX_RUNS
 `define LIRS_REG_CAPACITY_RESET 32'h0
 `define LIRS_REG_CAPACITY_WIDTH 32
 

@@ -21,14 +21,16 @@ from cocotbext.axi import AxiLiteBus, AxiLiteMaster
 
 import simlib
 import stream_tb as tb
-from lirs.fixed.layout import REGS, VERSION
+from lirs.fixed.layout import OPTIONAL, REGS, VERSION
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
 
-RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
+# the core of rtl/ is built without the optional parts: their registers are unmapped offsets
+BUILT = {name: reg for name, reg in REGS.items() if name not in OPTIONAL}
+RW = [name for name, (_, access, _, _) in BUILT.items() if access == "rw"]
 STREAM_SIDE, PAGED = tb.STREAM_REGS, tb.POST_REGS
 PAGE_CYCLES = 2 * len(PAGED) + 8                     # a copy, its start and a write that goes first
-OFFSETS = {off: name for name, (off, _, _, _) in REGS.items()}
+OFFSETS = {off: name for name, (off, _, _, _) in BUILT.items()}
 UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
 PAUSE_PERIOD = 97                    # each channel's pause pattern repeats after this many cycles
 # A transaction passes at most three channels one after the other (AW and W together, then B; AR, then

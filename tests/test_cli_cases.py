@@ -11,7 +11,7 @@ import cv2
 import numpy as np
 import pytest
 
-from lirs import cli
+from lirs import cli, remc
 from lirs.angles import angle_diff
 from lirs.camera import CameraPose, aimed_at
 from lirs.config import LirsConfig
@@ -31,6 +31,16 @@ def strict_json(text):
 
 def check_batch(out, files, tmp):
     assert [d["image"] for d in strict_json(out)] == [str(files["plate"]), str(files["ref"])]
+
+
+def check_remc_fixed(out, files, tmp):
+    (doc,) = strict_json(out)
+    a = remc.load_matrix(files["remc_mild"])
+    (want,) = measure_image(read_gray(files["plate"]), LirsConfig(), remc=a)
+    (obj,) = doc["objects"]
+    assert obj["status"] == want["status"] == []
+    assert abs(angle_diff(obj["direction_deg"], want["direction_deg"])) < 0.01
+    assert abs(obj["centroid"][0] - want["centroid"][0]) < 0.01 and abs(obj["centroid"][1] - want["centroid"][1]) < 0.01
 
 
 def check_twelve_bit(out, files, tmp):
@@ -181,6 +191,12 @@ CASES = [
     Case("remc-shape", "measure {plate} --remc {bad_shape}", 2, ("must be 3x3, not 2x2",)),
     Case("remc-singular", "measure {plate} --remc {singular}", 2, ("singular or ill-conditioned",)),
     Case("remc-missing", "measure {plate} --remc {tmp}/missing.json", 2, ("cannot read correction matrix",)),
+    Case("remc-rtl", "measure {plate} --remc {remc_mild} --engine rtl", 2, ("rtl core is built without REMC",)),
+    Case("remc-horizon-fixed", "measure {plate} --remc {remc_steep} --engine fixed", 2,
+         ("< 1/4 inside the 500x400 frame, beyond the core's REMC range",)),
+    Case("remc-coefficient-fixed", "measure {plate} --remc {remc_far} --engine fixed", 2,
+         ("a31 = 0.01 lies outside the core's range",)),
+    Case("remc-fixed", "measure {plate} --remc {remc_mild} --engine fixed --json", 0, (), check_remc_fixed),
     Case("config-bad-json", "measure {plate} --config {bad_json}", 2, ("is not valid JSON",)),
     Case("scene-bad-json", "sort --scene {bad_json}", 2, ("is not valid JSON",)),
     # option syntax and ranges
@@ -256,7 +272,10 @@ def files(tmp_path_factory):
     f["zero_bytes"].write_bytes(b"")
     image("blank", np.full((100, 120), 30, np.uint8))
     for name, text in (("bad_json", "{matrix: [1, 2"), ("bad_shape", '{"matrix": [[1, 0], [0, 1]]}'),
-                       ("singular", "[[1, 2, 3], [2, 4, 6], [0, 0, 1]]")):
+                       ("singular", "[[1, 2, 3], [2, 4, 6], [0, 0, 1]]"),
+                       ("remc_mild", "[[1.01, 0.02, -3.0], [-0.01, 0.99, 2.0], [4e-5, -3e-5, 1.0]]"),
+                       ("remc_steep", "[[1, 0, 0], [0, 1, 0], [-0.0019, 0, 1]]"),
+                       ("remc_far", "[[1, 0, 0], [0, 1, 0], [0.01, 0, 1]]")):
         f[name] = d / f"{name}.json"
         f[name].write_text(text)
     for name, text in (("alpha_text", '{"alpha_deg": "x"}'), ("iter_fraction", '{"iter_limit": 2.5}'),

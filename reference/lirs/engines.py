@@ -14,6 +14,7 @@ import math
 
 import numpy as np
 
+from . import remc as remc_mod
 from .config import LirsConfig
 from .errors import LirsError
 from .fixed.cases import frame_events
@@ -97,13 +98,15 @@ def roi_frame(part, cfg, pre):
 NO_DIRECTION = {"empty", "too_small", "no_split", "table_full", "isotropic"}
 
 
-def record_object(f, origin, alpha):
+def record_object(f, origin, alpha, corrected=False):
     """The float reference's object schema from a record's fields (ROI at origin; ALPHA register alpha).
 
     Undefined quantities are None, as in the float reference: the axis of an isotropic part and the
-    direction of any part flagged NO_DIRECTION.
+    direction of any part flagged NO_DIRECTION. With REMC (corrected) the centroid is in the corrected
+    frame already; bounding box and moments stay the pixels' (SPEC 4.10).
     """
     ox, oy = origin
+    cx, cy = (0, 0) if corrected else origin
     deg = 360.0 / (1 << ANGLE_W)
     n = f["m00"]
     status = [name for name, bit in FLAGS.items() if f["flags"] >> bit & 1]
@@ -114,7 +117,7 @@ def record_object(f, origin, alpha):
         "bbox": [f["xmin"] + ox, f["ymin"] + oy, f["xmax"] + ox, f["ymax"] + oy],
         "area": n,
         "moments": shift({k: f[k] for k in NAMES}, ox, oy),
-        "centroid": [f["xc"] / (1 << CENT_FRAC) + ox, f["yc"] / (1 << CENT_FRAC) + oy] if n else None,
+        "centroid": [f["xc"] / (1 << CENT_FRAC) + cx, f["yc"] / (1 << CENT_FRAC) + cy] if n else None,
         "axis_deg": None if iso or not n else f["axis"] * deg,
         "direction_deg": f["direction"] * deg if defined else None,
         "rotation_deg": f["rotation"] * deg if defined else None,
@@ -167,22 +170,43 @@ def fit_roi(part, params):
             _trimmed(part.mask.shape[1], x0 - part.origin[0], w, params.MAX_W))
 
 
-def measure_parts(parts, cfg, engine, pre, params=None):
+def core_params(engine, params, remc):
+    """The core the engine simulates: the default build, or the REMC build for the model with a matrix."""
+    if remc is None:
+        return params or Params()
+    if engine in ("rtl", "hls") or (params and not params.REMC):
+        raise LirsError(f"the {engine} core is built without REMC (CAPACITY bit 8 is 0); measure with "
+                        "--remc through --engine fixed or float")
+    return params or Params(REMC=1)
+
+
+def remc_registers(remc, origin, width, height):
+    """The REMC registers of a frame whose pixel (0, 0) is the image's pixel origin; {} without REMC."""
+    if remc is None:
+        return {}
+    ox, oy = origin
+    return remc_mod.to_registers(remc @ np.array([[1.0, 0, ox], [0, 1.0, oy], [0, 0, 1.0]]), width, height)
+
+
+def measure_parts(parts, cfg, engine, pre, params=None, remc=None):
     """One object per part, measured by the engine: each part's ROI is one frame."""
-    params = params or Params()
+    params = core_params(engine, params, remc)
     check_core(cfg, params)
     events, origins = [], []
     for part in parts:
         img, thr, polarity = roi_frame(part, cfg, pre)
         rows, cols = fit_roi(part, params)
-        regs = dict(registers(cfg, thr), CTRL=int(polarity == "dark"), MIN_BLOB=1)   # the part, whatever its size
-        events += frame_events(img[rows, cols], regs)
-        origins.append((part.origin[0] + cols.start, part.origin[1] + rows.start))
+        origin = (part.origin[0] + cols.start, part.origin[1] + rows.start)
+        roi = img[rows, cols]
+        regs = dict(registers(cfg, thr), CTRL=int(polarity == "dark"), MIN_BLOB=1,   # the part, whatever its size
+                    **remc_registers(remc, origin, roi.shape[1], roi.shape[0]))
+        events += frame_events(roi, regs)
+        origins.append(origin)
     words, extras = run_events(engine, events, params) if events else ([], [])
     if len(words) != len(parts):
         raise LirsError(f"engine {engine} returned {len(words)} records for {len(parts)} parts")
     alpha = registers(cfg)["ALPHA"]
-    objects = [record_object(unpack(w), o, alpha) for w, o in zip(words, origins)]
+    objects = [record_object(unpack(w), o, alpha, remc is not None) for w, o in zip(words, origins)]
     for obj, extra, part in zip(objects, extras, parts):
         obj["core"] = extra
         if "border" in obj["status"] and not part.border:    # the edge of a ROI trimmed by fit_roi
@@ -190,14 +214,15 @@ def measure_parts(parts, cfg, engine, pre, params=None):
     return objects
 
 
-def measure_image(gray, cfg=None, engine="fixed", pre=None, roi=False, params=None):
+def measure_image(gray, cfg=None, engine="fixed", pre=None, roi=False, params=None, remc=None):
     """Objects of every part in a gray image, rotation against cfg.ref_angle_deg, ordered as the float
-    reference orders its parts (top to bottom, left to right); with roi, one frame per part."""
+    reference orders its parts (top to bottom, left to right); with roi, one frame per part; remc: the
+    float 3x3 correction matrix (lirs.remc), into the core's registers."""
     cfg = cfg or LirsConfig()
     pre = pre or PreprocessConfig()
-    params = params or Params()
+    params = core_params(engine, params, remc)
     if roi:
-        return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre, params)
+        return measure_parts(find_parts(gray, cfg, pre, pad=ROI_PAD), cfg, engine, pre, params, remc)
     check_core(cfg, params)
     h, w = gray.shape
     if w > params.MAX_W or h > params.MAX_H:
@@ -209,7 +234,7 @@ def measure_image(gray, cfg=None, engine="fixed", pre=None, roi=False, params=No
     if frame is None:
         return []
     img, thr, ctrl = frame
-    regs = dict(registers(cfg, thr), CTRL=ctrl, MIN_BLOB=pre.min_blob)
+    regs = dict(registers(cfg, thr), CTRL=ctrl, MIN_BLOB=pre.min_blob, **remc_registers(remc, (0, 0), w, h))
     words, extras = run_events(engine, frame_events(img, regs), params)
     records = [unpack(wd) for wd in words]
     if not records or len(records) != max(records[0]["parts"], 1):
@@ -221,5 +246,5 @@ def measure_image(gray, cfg=None, engine="fixed", pre=None, roi=False, params=No
     objects = []
     for f, extra in zip(records, extras):
         if f["parts"]:
-            objects.append(dict(record_object(f, (0, 0), alpha), core=extra))
+            objects.append(dict(record_object(f, (0, 0), alpha, remc is not None), core=extra))
     return sorted(objects, key=lambda o: (o["bbox"][1], o["bbox"][0]))

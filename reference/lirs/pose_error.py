@@ -57,16 +57,23 @@ def fig13(poses=FIG13_POSES, angles=None, start=(0.0, 0.0)):
     return {ab: direction_error(tilted_camera(*ab), p, angles) for ab in poses}
 
 
-def _direction(gray, cfg, mode, remc):
-    objs = measure_image(gray, cfg, mode=mode, remc=remc)
+def _direction(gray, cfg, mode, remc, engine):
+    if engine == "float":
+        objs = measure_image(gray, cfg, mode=mode, remc=remc)
+    elif mode != "binary":
+        raise LirsError(f"--mode {mode} needs --engine float, not {engine}")
+    else:
+        from . import engines            # the core engines load on demand
+        objs = engines.measure_image(gray, cfg, engine, remc=remc)
     if len(objs) != 1 or objs[0]["direction_deg"] is None:
         raise LirsError(f"expected one measurable part, got {[o['status'] for o in objs]}")
     return objs[0]["direction_deg"]
 
 
 def table1(pose, angles=TABLE1_ANGLES, size_mm=60.0, position=(0.0, 0.0), cfg=None, mode="binary",
-           noise_sigma=0.0, blur_sigma=0.7, pattern=(9, 6), square_mm=10.0):
-    """Rotation of the plate measured through `pose` without and with REMC, against the pose at 0 degrees.
+           noise_sigma=0.0, blur_sigma=0.7, pattern=(9, 6), square_mm=10.0, engine="float"):
+    """Rotation of the plate measured through `pose` without and with REMC, against the pose at 0 degrees,
+    by the float reference or a core engine.
 
     The correction matrix is calibrated from a chessboard rendered through the same camera. Returns
     (rows, info): one dict per angle (ideal, measured, corrected and both errors) and the calibration info.
@@ -80,7 +87,7 @@ def table1(pose, angles=TABLE1_ANGLES, size_mm=60.0, position=(0.0, 0.0), cfg=No
         scene = Scene(pose.width, pose.height, [Placement("plate", *position, angle, size_mm)], camera=pose,
                       seed=seed, **look)
         gray, _ = render(scene)
-        return _direction(gray, cfg, mode, None), _direction(gray, cfg, mode, a)
+        return _direction(gray, cfg, mode, None, engine), _direction(gray, cfg, mode, a, engine)
 
     ref_raw, ref_cor = measured(0.0, 0)
     rows = []

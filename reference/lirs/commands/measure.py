@@ -47,7 +47,8 @@ def add_engine_args(p):
     g = p.add_argument_group("engine")
     g.add_argument("--mode", choices=MODES, default="binary")
     g.add_argument("--engine", choices=ENGINES, default="float")
-    g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON), float engine")
+    g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON): float engine, or the fixed "
+                   "model of a core built with REMC")
     g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
     g.add_argument("--roi", action="store_true",
                    help="core engines: send each part's region as a frame of its own (images larger than the "
@@ -82,20 +83,19 @@ def settings(args):
 
 def measurer(args, cfg, pre):
     """callable(gray, cfg) -> objects for the chosen engine, once the engine's limits accept cfg."""
+    remc = load_matrix(args.remc) if args.remc else None
     if args.engine == "float":
-        remc = load_matrix(args.remc) if args.remc else None
         levels = number_pair(args.levels, "--levels", "LO,HI (two gray levels)") if args.levels else None
         if levels:
             check_levels(levels)
         if args.roi:
             raise LirsError("--roi chooses how a core engine sees the image; the float engine measures it whole")
         return lambda gray, cfg: measure_image(gray, cfg, args.mode, remc, pre, levels=levels)
-    if args.mode != "binary" or args.remc or args.levels:
-        raise LirsError(f"--mode subpixel, --remc and --levels need --engine float, not {args.engine}")
+    if args.mode != "binary" or args.levels:
+        raise LirsError(f"--mode subpixel and --levels need --engine float, not {args.engine}")
     from .. import engines               # the fixed-point model and the core simulations load on demand
-    from ..fixed.params import Params
-    engines.check_core(cfg, Params())
-    return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre, roi=args.roi)
+    engines.check_core(cfg, engines.core_params(args.engine, None, remc))
+    return lambda gray, cfg: engines.measure_image(gray, cfg, args.engine, pre, roi=args.roi, remc=remc)
 
 
 def _fmt(v, width):

@@ -26,6 +26,8 @@ def register(sub):
     p.add_argument("--beta", type=finite, default=pe.TABLE1_TILT[1], help="camera tilt about Y (degrees)")
     p.add_argument("--size", type=finite, default=60.0, help="plate length in mm (0.1 mm/px camera)")
     p.add_argument("--mode", choices=("binary", "subpixel"), default="binary")
+    p.add_argument("--engine", choices=("float", "fixed", "rtl", "hls"), default="float",
+                   help="who measures Table 1 (a core engine needs a core with REMC: the fixed model)")
     p.add_argument("--noise", type=finite, default=0.0, help="Gaussian noise sigma of the rendered images")
     p.add_argument("--blur", type=finite, default=0.7, help="Gaussian blur sigma of the rendered images (px)")
     p.set_defaults(func=run)
@@ -72,10 +74,10 @@ def run(args):
           "true direction (deg)", "Fig. 13: vector turning about the aimed point")
 
     rows, info = pe.table1(pose, size_mm=args.size, cfg=LirsConfig(), mode=args.mode, noise_sigma=args.noise,
-                           blur_sigma=args.blur)
+                           blur_sigma=args.blur, engine=args.engine)
     keys = ["ideal", "measured", "corrected", "error", "corrected_error"]
     _write_csv(out / "table1.csv", keys, [[r[k] for k in keys] for r in rows])
-    lines = [f"Plate ({args.size:g} mm) through a camera tilted by {tilt}, {args.mode} mode; REMC calibrated "
+    lines = [f"Plate ({args.size:g} mm) through a camera tilted by {tilt}, {args.mode} mode, engine {args.engine}; REMC calibrated "
              f"from a 9x6 chessboard (reprojection rms {info['rms_px']:.4f} px).", "",
              "| ideal (deg) | measured (deg) | corrected (deg) | error (deg) | corrected error (deg) |",
              "|---:|---:|---:|---:|---:|"]

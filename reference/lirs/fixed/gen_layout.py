@@ -43,6 +43,9 @@ def python_module(spec):
     lines += ["}", "", "# register name -> (byte offset, access, reset value, width in bits)", "REGS = {"]
     lines += [f'    "{r["name"]}": (0x{r["offset"]:02X}, "{r["access"]}", 0x{r["reset"]:X}, {r["width"]}),  # {r["doc"]}'
               for r in spec["reg"]]
+    lines += ["}", "", "# registers of an optional part of the core: name -> the build option (Params) that has them",
+              "OPTIONAL = {"]
+    lines += [f'    "{r["name"]}": "{r["option"]}",' for r in spec["reg"] if "option" in r]
     lines += ["}", "", "# record field name -> (word, lsb, width in bits); wide fields span words, LS word first",
               "FIELDS = {"]
     lines += [f'    "{f["name"]}": ({f["word"]}, {f["lsb"]}, {f["width"]}),' for f in spec["field"]]
@@ -64,6 +67,8 @@ def header(spec, lang):
     lines += [f"{d}define LIRS_FLAG_{f['name'].upper()} {f['bit']}  {comment} {f['doc']}" for f in spec["flag"]]
     lines.append("")
     for r in spec["reg"]:
+        if "option" in r:            # rtl/ and hls/ build their cores without the optional parts
+            continue
         n = r["name"]
         lines.append(f"{d}define LIRS_REG_{n} {offset(r['offset'])}  {comment} {r['access']}: {r['doc']}")
         lines.append(f"{d}define LIRS_REG_{n}_RESET {reset(r['reset'])}")

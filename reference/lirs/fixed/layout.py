@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 """Generated from reference/lirs/fixed/layout.toml by lirs.fixed.gen_layout; do not edit."""
 
-VERSION = 2
+VERSION = 3
 RECORD_WORDS = 36
 
 # flag name -> bit of the record's flags field
@@ -19,6 +19,7 @@ FLAGS = {
     "truncated": 10,  # start of frame arrived before FRAME_H lines were complete
     "parts_full": 11,  # the frame held more than MAX_PARTS parts: the later ones were dropped (parts_dropped)
     "runs_full": 12,  # the frame had more than MAX_RUNS runs: the parts after the line table's last run are not seen
+    "remc_range": 13,  # REMC on, but the part lies where the correction leaves its range (w < 1/4, or |e| > 1/8 across the part): the part is measured uncorrected
 }
 
 # register name -> (byte offset, access, reset value, width in bits)
@@ -39,7 +40,27 @@ REGS = {
     "FRAMES": (0x48, "ro", 0x0, 32),  # records emitted since reset
     "DROPPED": (0x4C, "ro", 0x0, 32),  # beats dropped outside any frame since reset
     "STATUS": (0x50, "ro", 0x0, 2),  # bit 0 a frame is streaming, bit 1 the post-frame engine is busy
-    "CAPACITY": (0x54, "ro", 0x0, 32),  # [7:0] MAX_PARTS, [31:16] MAX_RUNS
+    "CAPACITY": (0x54, "ro", 0x0, 32),  # [7:0] MAX_PARTS, [8] REMC, [31:16] MAX_RUNS
+    "REMC_A11": (0x60, "rw", 0x10000000, 32),  # REMC coefficient a11, signed, in units of 2^-28
+    "REMC_A12": (0x64, "rw", 0x0, 32),  # REMC coefficient a12, signed, in units of 2^-28
+    "REMC_A13": (0x68, "rw", 0x0, 32),  # REMC coefficient a13, signed, in units of 2^-12 pixel
+    "REMC_A21": (0x6C, "rw", 0x0, 32),  # REMC coefficient a21, signed, in units of 2^-28
+    "REMC_A22": (0x70, "rw", 0x10000000, 32),  # REMC coefficient a22, signed, in units of 2^-28
+    "REMC_A23": (0x74, "rw", 0x0, 32),  # REMC coefficient a23, signed, in units of 2^-12 pixel
+    "REMC_A31": (0x78, "rw", 0x0, 32),  # REMC coefficient a31, signed, in units of 2^-40 per pixel
+    "REMC_A32": (0x7C, "rw", 0x0, 32),  # REMC coefficient a32, signed, in units of 2^-40 per pixel
+}
+
+# registers of an optional part of the core: name -> the build option (Params) that has them
+OPTIONAL = {
+    "REMC_A11": "remc",
+    "REMC_A12": "remc",
+    "REMC_A13": "remc",
+    "REMC_A21": "remc",
+    "REMC_A22": "remc",
+    "REMC_A23": "remc",
+    "REMC_A31": "remc",
+    "REMC_A32": "remc",
 }
 
 # record field name -> (word, lsb, width in bits); wide fields span words, LS word first

@@ -70,12 +70,19 @@ class Params:
     MAX_RUNS: int = 4096
     N_LINES: int = 2
     MAX_PARTS: int = 16
+    REMC: int = 0               # 1: the REMC correction (SPEC 4.10); the cores of rtl/ and hls/ have 0
 
     def __post_init__(self):
         # The same checks run at elaboration in rtl/ and as static_asserts in hls/.
         for name, lo, hi in RANGES:
             if not lo <= getattr(self, name) <= hi:
                 raise LirsError(f"{name} = {getattr(self, name)} must lie in {lo}..{hi}")
+        if self.REMC not in (0, 1):
+            raise LirsError(f"REMC = {self.REMC} must be 0 or 1")
+
+    def has(self, option):
+        """Whether this build has an optional part of the core (layout.OPTIONAL)."""
+        return bool(getattr(self, option.upper()))
 
     def widths(self):
         """Every width of SPEC section 2, by name."""

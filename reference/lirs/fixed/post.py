@@ -10,6 +10,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import remc
 from .cordic import cordic_rotate, cordic_vector, normalize, z_to_angle, z_to_axis
 from .layout import FIELDS, FLAGS, RECORD_WORDS
 from .params import ANGLE_W, CENT_FRAC, CORDIC_KQ, Q_FRAC, Z_W, check_width
@@ -138,18 +139,20 @@ def direction(sp, m, p):
     dy = ns * m["m01"] - n * ys                          # screen y points up
     check_width("dx", dx, p.DIR_W, signed=True)
     check_width("dy", dy, p.DIR_W, signed=True)
-    (vx, vy), _ = normalize([dx, dy], max(abs(dx), abs(dy)))
-    z, _ = cordic_vector(vx, vy)
     large = sp["NP"] if small == "Q" else sp["NQ"]
+    z = vector_z(dx, dy)
     return {"dx": dx, "dy": dy, "z": z, "angle": z_to_angle(z), "area_small": ns, "area_large": large}
+
+
+def vector_z(x, y):
+    """CORDIC angle of the vector (x, y), normalised to its larger component."""
+    (vx, vy), _ = normalize([x, y], max(abs(x), abs(y)))
+    return cordic_vector(vx, vy)[0]
 
 
 def c21(cm):
     """Screen angle of c21 = (mu30 + mu12) + i (mu21 + mu03): the image y flip conjugates it."""
-    re, im = cm["Re"], -cm["Im"]
-    (vx, vy), _ = normalize([re, im], max(abs(re), abs(im)))
-    z, _ = cordic_vector(vx, vy)
-    return z_to_angle(z)
+    return z_to_angle(vector_z(cm["Re"], -cm["Im"]))
 
 
 def result_pack(fields):
@@ -193,28 +196,45 @@ def post_frame(pd, p, per_row=False):
             flags.add("border")
         cm = central_moments(m, p)
         ce = centroid(m, p)
-        ax = axis_angle(cm, regs["ISO_THR"])
+        a = remc.matrix(regs) if p.REMC else None
+        rm = remc.remc_part(a, table, pd.bbox(), ce["xc"], ce["yc"], p) if a else None
+        if a and not rm:
+            flags.add("remc_range")
+        ax = axis_angle(rm["axis"] if rm else cm, regs["ISO_THR"])
         n_lines = min(max(regs["ITER_LIMIT"], 1), p.N_LINES)
         lines = line_setup(ax["axis"], regs["ALPHA"], n_lines, n)
-        inter.update(central=cm, centroid=ce, axis=ax, lines=lines)
-        f.update(xc=ce["xc"], yc=ce["yc"], axis=ax["axis"], c21=c21(cm))
+        inter.update(central=cm, centroid=ce, axis=ax, lines=lines, remc=rm)
+        xc, yc = remc.remc_centroid(rm["axis"], rm["org"], rm["s"], p) if rm else (ce["xc"], ce["yc"])
+        f.update(xc=xc, yc=yc, axis=ax["axis"], c21=c21(cm))
         if ax["isotropic"]:
             flags.add("isotropic")
         f["direction"], f["rotation"] = ax["axis"], (ax["axis"] - regs["REF_ANGLE"]) % (TURN >> 1)
         if not full:
             ov = overlap(table, ce["cx2"], ce["cy2"])
-            res = [run_split(table, ln, m, pd.height if per_row else None) for ln in lines]
-            splits = [r[0] for r in res] if per_row else res
-            if per_row:
-                inter["split_rows"] = [r[1] for r in res]
-            used = choose_line(splits, n, regs["EQ_THR"])
+            if rm:
+                wd = rm["widths"]
+                rlines = [remc.remc_line(ln, rm["axis"], rm["g"], rm["org"], rm["s"], wd) for ln in lines]
+                splits = [remc.remc_sides(table, rl, rm["m"], rm["org"], rm["s"], rm["g"], wd) for rl in rlines]
+                used = remc.remc_choose(splits, regs["EQ_THR"])
+                inter["remc_lines"] = rlines
+            else:
+                res = [run_split(table, ln, m, pd.height if per_row else None) for ln in lines]
+                splits = [r[0] for r in res] if per_row else res
+                if per_row:
+                    inter["split_rows"] = [r[1] for r in res]
+                used = choose_line(splits, n, regs["EQ_THR"])
             f.update(overlap=ov, n_used=used)
             inter.update(overlap=ov, splits=splits)
             centro = (ov << Q_FRAC) >= regs["CS_THR"] * n
             if centro:
                 flags.add("centrosymmetric")
             if used:
-                dr = direction(splits[used - 1], m, p)
+                if rm:
+                    dr = remc.remc_direction(splits[used - 1], rm["axis"])
+                    dr["z"] = vector_z(dr["dx"], dr["dy"])
+                    dr["angle"] = z_to_angle(dr["z"])
+                else:
+                    dr = direction(splits[used - 1], m, p)
                 inter["direction"] = dr
                 f.update(area_small=dr["area_small"], area_large=dr["area_large"])
                 if not centro:

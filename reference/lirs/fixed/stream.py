@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .layout import REGS
+from .layout import OPTIONAL, REGS
 
 LEN_MAX = (1 << 16) - 1          # line-length and line counters are 16-bit, saturating
 
@@ -35,10 +35,12 @@ def line_runs(b):
     return rows.astype(np.int64), first.astype(np.int64), edges[1::2].astype(np.int64) % w - 1
 
 
-def faulhaber(n):
-    """F_p(n) = sum_{x=0..n} x^p for p = 0..3 (F_p(-1) = 0), exact in int64 for n < 2^12."""
+def faulhaber(n, order=3):
+    """F_p(n) = sum_{x=0..n} x^p for p = 0..order <= 4 (F_p(-1) = 0); exact in int64 for n < 2^12 up to
+    order 3, order 4 needs Python ints (object arrays)."""
     f1 = n * (n + 1) // 2
-    return n + 1, f1, n * (n + 1) * (2 * n + 1) // 6, f1 * f1
+    f2 = n * (n + 1) * (2 * n + 1) // 6
+    return (n + 1, f1, f2, f1 * f1, f2 * (3 * n * (n + 1) - 1) // 5)[:order + 1]
 
 
 @dataclass
@@ -134,6 +136,8 @@ class FrameCtrl:
         _, access, _, width = REGS[name]
         if access != "rw":
             raise ValueError(f"register {name} is read-only")
+        if name in OPTIONAL and not self.p.has(OPTIONAL[name]):
+            return                   # absent from this build: an unmapped offset
         self.regs[name] = int(value) & ((1 << width) - 1)
 
     def _open(self):

@@ -11,7 +11,7 @@ and writes its variables in the register file itself (WALK_VARS). rtl/post/post_
 these tables (python -m lirs.program).
 """
 
-from ..fixed.layout import FIELDS, RECORD_WORDS, REGS
+from ..fixed.layout import FIELDS, OPTIONAL, RECORD_WORDS, REGS
 from ..fixed.params import LARGEST, Params
 
 P = Params(**LARGEST)
@@ -30,7 +30,7 @@ WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "wa
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
 
 # the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. MIN_BLOB)
-_RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw"]
+_RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw" and name not in OPTIONAL]
 PAGED = tuple(_RW[_RW.index("FRAME_H") + 1:])
 
 DESC_BASE, PART_BASE, PAGE_BASE, REC_BASE = 0, 8, 64, 0

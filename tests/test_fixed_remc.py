@@ -11,7 +11,6 @@ from lirs.config import LirsConfig
 from lirs.errors import LirsError
 from lirs.fixed import remc as fixed_remc
 from lirs.fixed.cases import frame_events
-from lirs.fixed.core import Core
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
 from lirs.fixed.post import unpack
@@ -23,7 +22,7 @@ CFG = LirsConfig()
 TILTS = ((8.0, 8.0), (12.0, -6.0), (15.0, 15.0))
 # fixed against float REMC, degrees (worst here 0.0023): a pixel within ~1e-4 px of the separation line
 # can fall on the other side (the line's coefficients are rounded); on a part of ~8000 px that moves the
-# direction by ~0.013
+# direction by ~0.01
 DIRECTION_TOL = 0.02
 
 
@@ -41,14 +40,8 @@ def cameras():
 
 def records(frames, regs, params):
     """Record fields of every frame, all with the same registers."""
-    core, out = Core(params), []
-    for img in frames:
-        for ev in frame_events(img, regs):
-            if ev[0] == "write":
-                core.write(ev[1], ev[2])
-            else:
-                out += [unpack(r.words) for r in core.feed(*ev[1:])]
-    return out
+    words, _ = engines.run_events("fixed", [ev for img in frames for ev in frame_events(img, regs)], params)
+    return [unpack(w) for w in words]
 
 
 def plates(n=3, seed=0):
@@ -60,7 +53,7 @@ def plates(n=3, seed=0):
 
 def test_identity_is_remc_off():
     frames = plates()
-    identity = {"REMC_" + k: fixed_remc.IDENTITY.get(k, 0) for k in fixed_remc.COEFFS}
+    identity = {"REMC_" + k: v for k, v in fixed_remc.IDENTITY.items()}
     off = records(frames, {}, Params())
     assert records(frames, identity, Params(REMC=1)) == off
     # a core built without REMC has no such registers: writes to them change nothing

@@ -16,6 +16,7 @@ import numpy as np
 from . import jsonio
 from .camera import homography_jacobian
 from .errors import LirsError
+from .fixed import remc as fx
 
 MAX_CONDITION = 1e6      # of A in coordinates scaled to ~1 over a 1000-pixel image
 
@@ -187,32 +188,26 @@ def calibrate(gray, pattern=(9, 6)):
 def to_registers(a, width, height):
     """The core's REMC coefficient registers (SPEC 6.1) for the matrix a, or LirsError when a coefficient
     lies outside its register's range or the frame reaches w < 1/4 (the core's range)."""
-    from .fixed import remc as fx
     a = check_matrix(a)
     corners = [(0, 0), (width - 1, 0), (0, height - 1), (width - 1, height - 1)]
     w = min(a[2, 0] * u + a[2, 1] * v + 1.0 for u, v in corners)
     if w < 0.25:
         raise LirsError(f"the correction matrix reaches w = {w:.3g} < 1/4 inside the {width}x{height} frame, "
                         "beyond the core's REMC range")
-    frac = {"A11": fx.LIN_FRAC, "A12": fx.LIN_FRAC, "A21": fx.LIN_FRAC, "A22": fx.LIN_FRAC,
-            "A13": fx.OFF_FRAC, "A23": fx.OFF_FRAC, "A31": fx.PERSP_FRAC, "A32": fx.PERSP_FRAC}
     regs = {}
-    for name, bits in frac.items():
-        v = round(float(a[int(name[1]) - 1, int(name[2]) - 1]) * 2.0 ** bits)
+    for name, bits in fx.FRAC.items():
+        c = float(a[int(name[1]) - 1, int(name[2]) - 1])
+        v = round(c * 2.0 ** bits)
         if not -(1 << 31) <= v < (1 << 31):
-            raise LirsError(f"correction coefficient a{name[1:]} = {a[int(name[1]) - 1, int(name[2]) - 1]:.6g} "
-                            f"lies outside the core's range (+-{2.0 ** (31 - bits):g})")
+            raise LirsError(f"correction coefficient a{name[1:]} = {c:.6g} lies outside the core's range "
+                            f"(+-{2.0 ** (31 - bits):g})")
         regs["REMC_" + name] = v & 0xFFFFFFFF
     return regs
 
 
 def from_registers(regs):
     """The matrix the core's REMC registers hold (the inverse of to_registers)."""
-    from .fixed import remc as fx
     a = np.eye(3)
-    frac = {"1": fx.LIN_FRAC, "2": fx.LIN_FRAC, "3": fx.OFF_FRAC}
-    for name in fx.COEFFS:
-        i, j = int(name[1]) - 1, int(name[2]) - 1
-        bits = fx.PERSP_FRAC if i == 2 else frac[name[2]]
-        a[i, j] = fx.signed32(regs.get("REMC_" + name, fx.IDENTITY.get(name, 0))) / 2.0 ** bits
+    for name, bits in fx.FRAC.items():
+        a[int(name[1]) - 1, int(name[2]) - 1] = fx.signed32(regs["REMC_" + name]) / 2.0 ** bits
     return a

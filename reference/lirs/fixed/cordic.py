@@ -74,6 +74,12 @@ def cordic_rotate(z):
     return check_width("C", c, LINE_W, signed=True), check_width("S", s, LINE_W, signed=True)
 
 
+def vector_z(x, y):
+    """CORDIC angle of the vector (x, y), normalised to its larger component."""
+    (vx, vy), _ = normalize([x, y], max(abs(x), abs(y)))
+    return cordic_vector(vx, vy)[0]
+
+
 def z_to_angle(z):
     """Round a Z_W binary angle to the ANGLE_W binary angle of the record, mod one turn."""
     g = Z_W - ANGLE_W

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import remc
-from .cordic import cordic_rotate, cordic_vector, normalize, z_to_angle, z_to_axis
+from .cordic import cordic_rotate, cordic_vector, normalize, vector_z, z_to_angle, z_to_axis
 from .layout import FIELDS, FLAGS, RECORD_WORDS
 from .params import ANGLE_W, CENT_FRAC, CORDIC_KQ, Q_FRAC, Z_W, check_width
 
@@ -144,12 +144,6 @@ def direction(sp, m, p):
     return {"dx": dx, "dy": dy, "z": z, "angle": z_to_angle(z), "area_small": ns, "area_large": large}
 
 
-def vector_z(x, y):
-    """CORDIC angle of the vector (x, y), normalised to its larger component."""
-    (vx, vy), _ = normalize([x, y], max(abs(x), abs(y)))
-    return cordic_vector(vx, vy)[0]
-
-
 def c21(cm):
     """Screen angle of c21 = (mu30 + mu12) + i (mu21 + mu03): the image y flip conjugates it."""
     return z_to_angle(vector_z(cm["Re"], -cm["Im"]))
@@ -229,12 +223,7 @@ def post_frame(pd, p, per_row=False):
             if centro:
                 flags.add("centrosymmetric")
             if used:
-                if rm:
-                    dr = remc.remc_direction(splits[used - 1], rm["axis"])
-                    dr["z"] = vector_z(dr["dx"], dr["dy"])
-                    dr["angle"] = z_to_angle(dr["z"])
-                else:
-                    dr = direction(splits[used - 1], m, p)
+                dr = remc.remc_direction(splits[used - 1], rm["axis"]) if rm else direction(splits[used - 1], m, p)
                 inter["direction"] = dr
                 f.update(area_small=dr["area_small"], area_large=dr["area_large"])
                 if not centro:

@@ -18,7 +18,8 @@ from math import comb
 
 import numpy as np
 
-from .cordic import shift
+from .cordic import shift, vector_z, z_to_angle
+from .layout import REGS
 from .params import CENT_FRAC, LINE_W, Q_FRAC, check_width
 from .stream import faulhaber
 
@@ -26,8 +27,10 @@ from .stream import faulhaber
 LIN_FRAC = 28          # a11, a12, a21, a22 in [-8, 8)
 OFF_FRAC = 12          # a13, a23 in [-2^19, 2^19) pixels
 PERSP_FRAC = 40        # a31, a32 in [-2^-9, 2^-9) per pixel
-COEFFS = ("A11", "A12", "A13", "A21", "A22", "A23", "A31", "A32")
-IDENTITY = {"A11": 1 << LIN_FRAC, "A22": 1 << LIN_FRAC}
+FRAC = {"A11": LIN_FRAC, "A12": LIN_FRAC, "A13": OFF_FRAC, "A21": LIN_FRAC, "A22": LIN_FRAC, "A23": OFF_FRAC,
+        "A31": PERSP_FRAC, "A32": PERSP_FRAC}
+COEFFS = tuple(FRAC)
+IDENTITY = {k: REGS["REMC_" + k][2] for k in COEFFS}       # the registers' reset values: REMC off
 MOM_FRAC = 32          # scaled moments: fraction bits of mu^_pq = mu_pq / 2^(s (p + q))
 G_FRAC = 32            # fraction bits of g^ = g 2^s
 K_BITS = 32            # the corrected second moments and the direction vector before L
@@ -55,8 +58,8 @@ def signed32(v):
 
 def matrix(regs):
     """The coefficient registers as signed integers, or None for the identity (REMC off)."""
-    a = {k: signed32(regs.get("REMC_" + k, IDENTITY.get(k, 0))) for k in COEFFS}
-    return None if a == {k: IDENTITY.get(k, 0) for k in COEFFS} else a
+    a = {k: signed32(regs["REMC_" + k]) for k in COEFFS}
+    return None if a == IDENTITY else a
 
 
 def segment_moments(y, lo, hi, order):
@@ -157,8 +160,8 @@ def remc_line(line, ax, g, org, s, wd):
     pixel line G(u, v) = al u + be v + ga: the line's P side (F > 0) is G < 0, its pixels on G = 0 go to Q."""
     l11, l12, l21, l22 = ax["L"]
     c, sn = line["C"], line["S"]
-    nx, ny = norm_to([l11 * sn + l21 * c, l12 * sn + l22 * c], max(abs(l11 * sn + l21 * c),
-                                                                 abs(l12 * sn + l22 * c), 1), N_BITS)
+    tx, ty = l11 * sn + l21 * c, l12 * sn + l22 * c
+    nx, ny = norm_to([tx, ty], max(abs(tx), abs(ty), 1), N_BITS)
     m0, (m1x, m1y) = ax["M0"], ax["m1"]
     k = nx * m1x + ny * m1y
     al = (m0 * nx << G_FRAC) - k * g[0]
@@ -219,9 +222,11 @@ def remc_direction(sd, ax):
     dx, dy = sx * m0 - m1x * ms, sy * m0 - m1y * ms
     dx, dy = norm_to([dx, dy], max(abs(dx), abs(dy), 1), K_BITS)
     l11, l12, l21, l22 = ax["L"]
+    dx, dy = l11 * dx + l12 * dy, -(l21 * dx + l22 * dy)                 # screen y points up
+    z = vector_z(dx, dy)
     large = sd["NP"] if small == "Q" else sd["NQ"]
-    return {"dx": l11 * dx + l12 * dy, "dy": -(l21 * dx + l22 * dy),        # screen y points up
-            "area_small": sd["N" + small], "area_large": large}
+    return {"dx": dx, "dy": dy, "z": z, "angle": z_to_angle(z), "area_small": sd["N" + small],
+            "area_large": large}
 
 
 def remc_centroid(ax, org, s, p):

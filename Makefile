@@ -42,12 +42,12 @@ csim: $(STAMP)
 bench: $(STAMP)
 	$(HDL_ENV) $(BIN)/lirs bench --engines fixed,rtl,hls --hardware --json $(BUILD)/bench.json
 
-# Yosys + nextpnr: ECP5-25F (speed grades 6 and 8) out of context, at 1, 16 and 64 parts, the two stages
+# Yosys + nextpnr: ECP5-25F (speed grades 6 and 8, and the REMC build) out of context, at 1, 16 and 64 parts, the two stages
 # alone, iCE40 UP5K and HX8K in a thin top; results in build/synth/summary.json and summary.md.
 # The -6 grade is the best of three placer seeds (their spread is about 10%).
 synth: $(STAMP)
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k --seeds 1,2,3
-	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k-8 --target ecp5-25k-stream --target ecp5-25k-post --target ice40-up5k
+	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k-8 --target ecp5-25k-remc --target ecp5-25k-stream --target ecp5-25k-post --target ice40-up5k
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k --params 2048,2048,4096,2,1
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ecp5-25k --params 2048,2048,4096,2,64
 	$(HDL_ENV) $(BIN)/python -m lirs.synth --target ice40-hx8k --params 320,240,512,2,4

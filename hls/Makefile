@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # C simulation of the HLS core with g++ and the Xilinx ap_types headers.
 #   make -C hls                  build ../build/hls/lirs_hls
-#   make -C hls csim [VEC=dir]   check every case in dir (default: the quick suite, written by `lirs vectors`)
-#   make -C hls MAX_W=... MAX_H=... MAX_RUNS=... N_LINES=... MAX_PARTS=... BUILD=dir   another parameter set
+#   make -C hls csim [VEC=dir]   check every case in dir (default: the quick suite, written by `lirs vectors`),
+#                                and the REMC suite with the REMC build (../build/hls/remc/lirs_hls)
+#   make -C hls MAX_W=... MAX_H=... MAX_RUNS=... N_LINES=... MAX_PARTS=... REMC=0|1 BUILD=dir   another build
 # AP_TYPES: the ap_types bundled with hls4ml, or a Vitis installation's include directory.
 PYTHON   ?= ../.venv/bin/python
 LIRS     ?= ../.venv/bin/lirs
@@ -15,14 +16,19 @@ MAX_H    ?= 2048
 MAX_RUNS ?= 4096
 N_LINES  ?= 2
 MAX_PARTS ?= 16
+REMC     ?= 0
 CXX      ?= g++
 CXXFLAGS ?= -O2
 PARAMS   := -DLIRS_MAX_W=$(MAX_W) -DLIRS_MAX_H=$(MAX_H) -DLIRS_MAX_RUNS=$(MAX_RUNS) -DLIRS_N_LINES=$(N_LINES) \
             -DLIRS_MAX_PARTS=$(MAX_PARTS)
 
-SRC  := lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp lirs_tb.cpp
+SRC  := lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp lirs_remc.cpp lirs_tb.cpp
 HDR  := $(wildcard *.h)
 BIN  := $(BUILD)/lirs_hls
+# the REMC build (REMC = 1, the same parameters) and its suite, checked by csim as well
+REMC_BUILD := $(BUILD)/remc
+REMC_SUITE := $(REMC_BUILD)/vectors
+REMC_BIN   := $(REMC_BUILD)/lirs_hls
 
 .PHONY: all csim clean
 all: $(BIN)
@@ -32,24 +38,44 @@ all: $(BIN)
 WARN := -Wall -Wno-unknown-pragmas -Wno-unused-label -Wno-uninitialized -Wno-maybe-uninitialized
 
 # Built under a temporary name and renamed, so that concurrent builds never run a half-written binary.
-$(BIN): $(SRC) $(HDR) Makefile
+define compile
 	@test -f "$(AP_TYPES)/ap_int.h" || { echo "AP_TYPES=$(AP_TYPES) holds no ap_int.h"; exit 1; }
-	@mkdir -p $(BUILD)
-	$(CXX) -std=c++14 $(CXXFLAGS) $(WARN) -I. -isystem "$(AP_TYPES)" $(PARAMS) \
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++14 $(CXXFLAGS) $(WARN) -I. -isystem "$(AP_TYPES)" $(PARAMS) -DLIRS_REMC=$(1) \
 		$(SRC) -o $@.tmp$$$$ && mv -f $@.tmp$$$$ $@
+endef
 
-# The default suite is rewritten whenever the golden model (or anything it imports) changes.
-$(SUITE)/written: $(wildcard ../reference/lirs/*.py ../reference/lirs/fixed/*.py ../reference/lirs/fixed/*.toml)
+$(BIN): $(SRC) $(HDR) Makefile
+	$(call compile,$(REMC))
+
+$(REMC_BIN): $(SRC) $(HDR) Makefile
+	$(call compile,1)
+
+# The suites are rewritten whenever the golden model (or anything it imports) changes.
+MODEL := $(wildcard ../reference/lirs/*.py ../reference/lirs/fixed/*.py ../reference/lirs/fixed/*.toml)
+
+$(SUITE)/written: $(MODEL)
 	rm -rf $(SUITE)
 	$(LIRS) vectors $(SUITE) --suite quick
 	touch $@
 
-csim: $(BIN) $(if $(filter $(SUITE),$(VEC)),$(SUITE)/written)
-	@mkdir -p $(BUILD)/csim
-	@pass=0; fail=0; for v in $(VEC)/*.vec; do \
-		if $(BIN) --check $$v > $(BUILD)/csim/$$(basename $$v .vec).records; then pass=$$((pass+1)); \
+$(REMC_SUITE)/written: $(MODEL)
+	rm -rf $(REMC_SUITE)
+	$(LIRS) vectors $(REMC_SUITE) --suite remc
+	touch $@
+
+# check BIN on every case of a folder: $(call check,BIN,folder,records folder,label)
+define check
+	@mkdir -p $(3)
+	@pass=0; fail=0; for v in $(2)/*.vec; do \
+		if $(1) --check $$v > $(3)/$$(basename $$v .vec).records; then pass=$$((pass+1)); \
 		else fail=$$((fail+1)); fi; done; \
-	echo "csim: $$pass cases pass, $$fail fail"; test $$fail -eq 0
+	echo "csim$(4): $$pass cases pass, $$fail fail"; test $$fail -eq 0
+endef
+
+csim: $(BIN) $(REMC_BIN) $(if $(filter $(SUITE),$(VEC)),$(SUITE)/written) $(REMC_SUITE)/written
+	$(call check,$(BIN),$(VEC),$(BUILD)/csim,)
+	$(call check,$(REMC_BIN),$(REMC_SUITE),$(REMC_BUILD)/csim, (REMC build, REMC suite))
 
 clean:
 	rm -rf $(BUILD)

@@ -12,7 +12,9 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
                ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit, ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr,
                ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr, ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr,
                ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area, ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle,
-               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob, ap_uint<32> n_beats, ap_uint<1> soft_reset,
+               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+               LIRS_REMC_ARGS
+               ap_uint<32> n_beats, ap_uint<1> soft_reset,
                ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& capacity, ap_uint<32>& frames,
                ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
 #pragma HLS INTERFACE mode = axis port = video register_mode = both
@@ -28,6 +30,16 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
 #pragma HLS INTERFACE mode = s_axilite port = min_area bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = ref_angle bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = min_blob bundle = regs
+#if LIRS_REMC
+#pragma HLS INTERFACE mode = s_axilite port = remc_a11 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a12 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a13 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a21 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a22 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a23 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a31 bundle = regs
+#pragma HLS INTERFACE mode = s_axilite port = remc_a32 bundle = regs
+#endif
 #pragma HLS INTERFACE mode = s_axilite port = n_beats bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = soft_reset bundle = regs
 #pragma HLS INTERFACE mode = s_axilite port = id bundle = regs
@@ -45,7 +57,10 @@ void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
 #pragma HLS STREAM variable = closed_sof depth = 2
 #pragma HLS STREAM variable = closed_eol depth = 2
     stream_stage(video, tokens, closed_sof, closed_eol, ctrl, threshold, frame_h, alpha, iter_limit, eq_thr,
-                 cs_thr, iso_thr, min_area, ref_angle, min_blob, n_beats, soft_reset, id, config, capacity, dropped,
-                 status);
+                 cs_thr, iso_thr, min_area, ref_angle, min_blob,
+#if LIRS_REMC
+                 remc_a11, remc_a12, remc_a13, remc_a21, remc_a22, remc_a23, remc_a31, remc_a32,
+#endif
+                 n_beats, soft_reset, id, config, capacity, dropped, status);
     post_stage(tokens, closed_sof, closed_eol, result, n_beats, frames);
 }

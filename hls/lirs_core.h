@@ -26,16 +26,29 @@ struct result_word {
 };
 #endif
 
+// The REMC registers as arguments, in every declaration of the register list: REMC builds only
+#if LIRS_REMC
+#define LIRS_REMC_ARGS                                                                                     \
+    ap_uint<LIRS_REG_REMC_A11_WIDTH> remc_a11, ap_uint<LIRS_REG_REMC_A12_WIDTH> remc_a12,                 \
+        ap_uint<LIRS_REG_REMC_A13_WIDTH> remc_a13, ap_uint<LIRS_REG_REMC_A21_WIDTH> remc_a21,             \
+        ap_uint<LIRS_REG_REMC_A22_WIDTH> remc_a22, ap_uint<LIRS_REG_REMC_A23_WIDTH> remc_a23,             \
+        ap_uint<LIRS_REG_REMC_A31_WIDTH> remc_a31, ap_uint<LIRS_REG_REMC_A32_WIDTH> remc_a32,
+#else
+#define LIRS_REMC_ARGS
+#endif
+
 // One invocation consumes n_beats beats; frame state carries over between invocations, so the host
 // splits the stream wherever it writes a register. soft_reset = 1 first abandons the open frame and
-// clears every counter and pending flag, as a reset does.
+// clears every counter and pending flag, as a reset does. The REMC registers exist in REMC builds only.
 void lirs_core(hls::stream<video_beat>& video, hls::stream<result_word>& result,
                ap_uint<LIRS_REG_CTRL_WIDTH> ctrl, ap_uint<LIRS_REG_THRESHOLD_WIDTH> threshold,
                ap_uint<LIRS_REG_FRAME_H_WIDTH> frame_h, ap_uint<LIRS_REG_ALPHA_WIDTH> alpha,
                ap_uint<LIRS_REG_ITER_LIMIT_WIDTH> iter_limit, ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr,
                ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr, ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr,
                ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area, ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle,
-               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob, ap_uint<32> n_beats, ap_uint<1> soft_reset,
+               ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+               LIRS_REMC_ARGS
+               ap_uint<32> n_beats, ap_uint<1> soft_reset,
                ap_uint<32>& id, ap_uint<32>& config, ap_uint<32>& capacity, ap_uint<32>& frames,
                ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
 

@@ -7,7 +7,8 @@
 #   LIRS_PART     FPGA part            (default xczu7ev-ffvc1156-2-e, Zynq UltraScale+; e.g. xc7z020clg400-1)
 #   LIRS_VEC      golden-vector case   (default ../build/hls/vectors/fault_tiny_frames.vec: `make -C hls csim`
 #                                       or `lirs vectors ../build/hls/vectors` writes it)
-#   LIRS_DEFINES  parameter overrides  (e.g. "-DLIRS_MAX_W=1024 -DLIRS_MAX_H=1024")
+#   LIRS_DEFINES  parameter overrides  (e.g. "-DLIRS_MAX_W=1024 -DLIRS_MAX_H=1024"; "-DLIRS_REMC=1" the REMC
+#                                       build, with LIRS_VEC a case of ../build/hls/remc/vectors)
 # The project goes to ../build/hls/vitis.
 
 proc env_or {name default} {
@@ -24,7 +25,7 @@ file mkdir $here/../build/hls
 cd $here/../build/hls
 open_project -reset vitis
 set_top lirs_core
-foreach src {lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp} {
+foreach src {lirs_core.cpp lirs_stream.cpp lirs_parts.cpp lirs_post.cpp lirs_remc.cpp} {
     add_files $here/$src -cflags $cflags
 }
 add_files -tb $here/lirs_tb.cpp -cflags $cflags

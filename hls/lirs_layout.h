@@ -72,6 +72,30 @@
 #define LIRS_REG_CAPACITY 0x54  // ro: [7:0] MAX_PARTS, [8] REMC, [31:16] MAX_RUNS
 #define LIRS_REG_CAPACITY_RESET 0x0u
 #define LIRS_REG_CAPACITY_WIDTH 32
+#define LIRS_REG_REMC_A11 0x60  // rw, REMC builds only: REMC coefficient a11, signed, in units of 2^-28
+#define LIRS_REG_REMC_A11_RESET 0x10000000u
+#define LIRS_REG_REMC_A11_WIDTH 32
+#define LIRS_REG_REMC_A12 0x64  // rw, REMC builds only: REMC coefficient a12, signed, in units of 2^-28
+#define LIRS_REG_REMC_A12_RESET 0x0u
+#define LIRS_REG_REMC_A12_WIDTH 32
+#define LIRS_REG_REMC_A13 0x68  // rw, REMC builds only: REMC coefficient a13, signed, in units of 2^-12 pixel
+#define LIRS_REG_REMC_A13_RESET 0x0u
+#define LIRS_REG_REMC_A13_WIDTH 32
+#define LIRS_REG_REMC_A21 0x6C  // rw, REMC builds only: REMC coefficient a21, signed, in units of 2^-28
+#define LIRS_REG_REMC_A21_RESET 0x0u
+#define LIRS_REG_REMC_A21_WIDTH 32
+#define LIRS_REG_REMC_A22 0x70  // rw, REMC builds only: REMC coefficient a22, signed, in units of 2^-28
+#define LIRS_REG_REMC_A22_RESET 0x10000000u
+#define LIRS_REG_REMC_A22_WIDTH 32
+#define LIRS_REG_REMC_A23 0x74  // rw, REMC builds only: REMC coefficient a23, signed, in units of 2^-12 pixel
+#define LIRS_REG_REMC_A23_RESET 0x0u
+#define LIRS_REG_REMC_A23_WIDTH 32
+#define LIRS_REG_REMC_A31 0x78  // rw, REMC builds only: REMC coefficient a31, signed, in units of 2^-40 per pixel
+#define LIRS_REG_REMC_A31_RESET 0x0u
+#define LIRS_REG_REMC_A31_WIDTH 32
+#define LIRS_REG_REMC_A32 0x7C  // rw, REMC builds only: REMC coefficient a32, signed, in units of 2^-40 per pixel
+#define LIRS_REG_REMC_A32_RESET 0x0u
+#define LIRS_REG_REMC_A32_WIDTH 32
 
 #define LIRS_FIELD_FLAGS_WORD 0
 #define LIRS_FIELD_FLAGS_LSB 0

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Core parameters, contract constants and every derived width (SPEC.md sections 1 and 2).
 // Override the parameters with -DLIRS_MAX_W=... (Makefile, lirs_hls.tcl); lirs_widths.h checks the ranges.
+// LIRS_REMC (0 or 1) is the build option REMC: 1 adds the REMC correction (SPEC 4.10) and its registers.
 #ifndef LIRS_PARAMS_H
 #define LIRS_PARAMS_H
 
@@ -21,6 +22,9 @@
 #ifndef LIRS_MAX_PARTS
 #define LIRS_MAX_PARTS 16
 #endif
+#ifndef LIRS_REMC
+#define LIRS_REMC 0
+#endif
 
 namespace lirs {
 
@@ -29,6 +33,8 @@ constexpr int MAX_H = LIRS_MAX_H;
 constexpr int MAX_RUNS = LIRS_MAX_RUNS;
 constexpr int N_LINES = LIRS_N_LINES;
 constexpr int MAX_PARTS = LIRS_MAX_PARTS;
+constexpr int REMC = LIRS_REMC;
+static_assert(REMC == 0 || REMC == 1, "REMC must be 0 or 1");
 
 constexpr int imax(int a, int b) { return a > b ? a : b; }
 

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // Post-frame stage (SPEC.md section 4): line_table's bank, then for every closed frame part_label
 // (lirs_parts.cpp) and for every kept part its moments, central_moments, centroid, axis_angle,
-// line_setup, table_walk (overlap and run_split), direction, c21 and result_pack.
+// line_setup, table_walk (overlap and run_split), direction, c21 and result_pack; in REMC builds the
+// REMC stages of lirs_remc.cpp in between (SPEC 4.10).
 #include "lirs_cordic.h"
+#include "lirs_remc.h"
 #include "lirs_stages.h"
 
 namespace lirs {
@@ -62,6 +64,7 @@ STORE:
 // A kept part as the stages after part_label see it: its moments, box and runs (4.0).
 struct Part {
     Moments m;
+    Moments4 m4;  // REMC builds only
     x_t xmin, xmax;
     y_t ymin, ymax;
     run_idx_t first, n_runs;  // its span of the gathered runs
@@ -83,10 +86,12 @@ PowerSums faulhaber(ap_int<XW + 1> t) {
     return s;
 }
 
-// the part's moments (4.0): m_pq += y^q s_p for each run, s_p = sum of x^p over the run; and its box
+// the part's moments (4.0): m_pq += y^q s_p for each run, s_p = sum of x^p over the run; and its box.
+// REMC builds add the fourth order (SPEC 4.10).
 Part part_moments(const Run runs[MAX_RUNS], const y_t ys[MAX_RUNS], const PartSpan& span) {
     Part p;
     p.m.m00 = p.m.m10 = p.m.m01 = p.m.m20 = p.m.m11 = p.m.m02 = p.m.m30 = p.m.m21 = p.m.m12 = p.m.m03 = 0;
+    p.m4.m40 = p.m4.m31 = p.m4.m22 = p.m4.m13 = p.m4.m04 = 0;
     p.xmin = p.xmax = p.ymin = p.ymax = 0;
     p.first = span.first;
     p.n_runs = span.count;
@@ -111,6 +116,7 @@ MOMENTS:
         p.m.m02 += y2 * s0;
         p.m.m12 += y2 * s1;
         p.m.m03 += y3 * s0;
+        if (REMC) remc_moments(p.m4, r.xa, r.xb, y, s0, s1, s2, s3);
         if (k == span.first || r.xa < p.xmin) p.xmin = r.xa;
         if (k == span.first || r.xb > p.xmax) p.xmax = r.xb;
         if (k == span.first) p.ymin = y;
@@ -177,13 +183,15 @@ struct Axis {
     bool isotropic;
 };
 
-// axis_angle (4.3): 2 theta = atan2(-2B, A - C) in screen coordinates, and the isotropy test
-Axis axis_angle(const Central& cm, ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr) {
-    const int k = norm_shift(ap_uint<M2_W>(cm.t));
-    const ap_int<M2_W> amc = cm.a - cm.c;  // |A - C| <= T and |2B| <= T
-    const ap_int<M2_W> b2 = -2 * cm.b;
+// axis_angle (4.3): 2 theta = atan2(-2B, A - C) in screen coordinates, and the isotropy test; on
+// central_moments' A, B, C, T, or remc_axis' (4.10)
+Axis axis_angle(ap_int<AXIS_W> a, ap_int<AXIS_W> b, ap_int<AXIS_W> c, ap_int<AXIS_W> t_in,
+                ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr) {
+    const int k = norm_shift(ap_uint<AXIS_W>(t_in));
+    const ap_int<AXIS_W> amc = a - c;  // |A - C| <= T and |2B| <= T
+    const ap_int<AXIS_W> b2 = -2 * b;
     const Vec v = cordic_vector(normalize(amc, k), normalize(b2, k));
-    const norm_t t = normalize(cm.t, k);
+    const norm_t t = normalize(t_in, k);
     Axis ax;
     ax.axis = z_to_axis(v.z);
     const ap_uint<48> lhs = ap_uint<48>(v.mag) << Q_FRAC;
@@ -246,17 +254,6 @@ Dda floor_divmod(ap_int<W> k, d_t d) {
     return out;
 }
 
-// y -> y + 1: K drops by N C = step.q D + step.r
-void dda_down(Dda& s, const Dda& step, d_t d) {
-    const ap_int<D_W + 1> r = ap_int<D_W + 1>(s.r) - step.r;
-    if (r < 0) {
-        s.r = r + d;
-        s.q = s.q - step.q - 1;
-    } else {
-        s.r = r;
-        s.q = s.q - step.q;
-    }
-}
 
 // y -> y - 1: K grows by N C
 void dda_up(Dda& s, const Dda& step, d_t d) {
@@ -526,6 +523,8 @@ void post_part(const Frame& f, const Parts& parts, int k, const Run runs[MAX_RUN
     r.axis = r.direction = r.rotation = r.c21 = 0;
     r.overlap = r.area_small = r.area_large = 0;
     const n_t n = p.m.m00;
+    RemcMatrix a;
+    const bool remc_on = REMC && remc_matrix(f.regs, a);  // a REMC build, and not the identity
     if (n < f.regs.min_area) r.flags[LIRS_FLAG_TOO_SMALL] = 1;
     if (n == 0) {
         r.flags[LIRS_FLAG_EMPTY] = 1;
@@ -538,12 +537,26 @@ void post_part(const Frame& f, const Parts& parts, int k, const Run runs[MAX_RUN
             r.flags[LIRS_FLAG_BORDER] = 1;
         const Central cm = central_moments(p.m);
         const Centroid ce = centroid(p.m);
-        const Axis ax = axis_angle(cm, f.regs.iso_thr);
+        // REMC (4.10): the part in corrected coordinates, unless it lies beyond the correction's range
+        RemcPart rm;
+        const bool corrected =
+            remc_on && remc_part(a, p.m, p.m4, p.xmin, p.xmax, p.ymin, p.ymax, ce.xc, ce.yc, rm);
+        if (remc_on && !corrected) r.flags[LIRS_FLAG_REMC_RANGE] = 1;
+        ap_int<AXIS_W> sa = cm.a, sb = cm.b, sc = cm.c, st = cm.t;  // one axis_angle for both
+        if (corrected) {
+            sa = rm.axis.a;
+            sb = rm.axis.b;
+            sc = rm.axis.c;
+            st = rm.axis.t;
+        }
+        const Axis ax = axis_angle(sa, sb, sc, st, f.regs.iso_thr);
         LineCoef lines[N_LINES];
 #pragma HLS ARRAY_PARTITION variable = lines type = complete
         line_setup(ax.axis, f.regs.alpha, n, lines);
-        r.xc = ce.xc;
-        r.yc = ce.yc;
+        ap_uint<CENT_W> xc = ce.xc, yc = ce.yc;
+        if (corrected) remc_centroid(rm, xc, yc);
+        r.xc = xc;
+        r.yc = yc;
         r.axis = ax.axis;
         r.c21 = c21(cm);
         if (ax.isotropic) r.flags[LIRS_FLAG_ISOTROPIC] = 1;
@@ -555,13 +568,33 @@ void post_part(const Frame& f, const Parts& parts, int k, const Run runs[MAX_RUN
 #pragma HLS ARRAY_PARTITION variable = sp type = complete
             part_rows(ys, p, rowend);
             table_walk(runs, rowend, p, ce, lines, ov, sp);
-            const ap_uint<8> used = choose_line(sp, f.regs.iter_limit, n, f.regs.eq_thr);
+            RemcSide sides[N_LINES];  // the sides of the corrected lines
+#pragma HLS ARRAY_PARTITION variable = sides type = complete
+            ap_uint<8> used;
+            if (corrected) {
+                RemcLine rl[N_LINES];
+#pragma HLS ARRAY_PARTITION variable = rl type = complete
+            REMC_LINES:
+                for (int l = 0; l < N_LINES; l++) remc_line(lines[l].c, lines[l].s, rm, rl[l]);
+                remc_sides(runs, ys, p.first, p.n_runs, p.ymin, p.m, rl, rm, sides);
+                used = remc_choose(sides, f.regs.iter_limit, f.regs.eq_thr);
+            } else {
+                used = choose_line(sp, f.regs.iter_limit, n, f.regs.eq_thr);
+            }
             const bool centro = (ap_uint<NW + Q_FRAC>(ov) << Q_FRAC) >= f.regs.cs_thr * n;
             r.overlap = ov;
             r.n_used = used;
             if (centro) r.flags[LIRS_FLAG_CENTROSYMMETRIC] = 1;
             if (used != 0) {
-                const Dir d = direction(sp[used - 1], p.m);
+                Dir d;
+                if (corrected) {
+                    const RemcDir rd = remc_direction(sides[used - 1], rm.axis);
+                    d.angle = rd.angle;
+                    d.small = rd.small;
+                    d.large = rd.large;
+                } else {
+                    d = direction(sp[used - 1], p.m);
+                }
                 r.area_small = d.small;
                 r.area_large = d.large;
                 if (!centro) {

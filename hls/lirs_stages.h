@@ -7,6 +7,12 @@
 
 namespace lirs {
 
+// The REMC correction matrix (SPEC 4.10, 6.1; REMC builds only): the eight coefficient registers as
+// written, signed 32-bit values.
+struct RemcRegs {
+    ap_uint<LIRS_REG_REMC_A11_WIDTH> a11, a12, a13, a21, a22, a23, a31, a32;
+};
+
 // The rw registers of SPEC 6.1, as latched at a frame's SOF.
 struct Regs {
     ap_uint<LIRS_REG_CTRL_WIDTH> ctrl;
@@ -20,6 +26,9 @@ struct Regs {
     ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area;
     ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle;
     ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob;
+#if LIRS_REMC
+    RemcRegs remc;
+#endif
 };
 
 struct Moments {
@@ -74,6 +83,7 @@ void stream_stage(hls::stream<video_beat>& video, hls::stream<Token>& tokens, hl
                   ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr, ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr,
                   ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr, ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area,
                   ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+                  LIRS_REMC_ARGS
                   ap_uint<32> n_beats, ap_uint<1> soft_reset, ap_uint<32>& id, ap_uint<32>& config,
                   ap_uint<32>& capacity, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status);
 
@@ -96,6 +106,19 @@ struct Parts {
 
 void part_label(const Run runs[MAX_RUNS], const run_idx_t rowend[MAX_H], h_t lines, const Frame& f, Parts& parts,
                 Run part_runs[MAX_RUNS], y_t part_y[MAX_RUNS]);
+
+// table_walk's DDA a row on (SPEC 4.5): the state {q, r} of K // d, K - q d, and K drops by step.q d + step.r
+template <class S, int DW>
+void dda_down(S& s, const S& step, ap_uint<DW> d) {
+    const ap_int<DW + 1> r = ap_int<DW + 1>(s.r) - step.r;
+    if (r < 0) {
+        s.r = r + d;
+        s.q = s.q - step.q - 1;
+    } else {
+        s.r = r;
+        s.q = s.q - step.q;
+    }
+}
 
 void post_stage(hls::stream<Token>& tokens, hls::stream<Frame>& closed_sof, hls::stream<Frame>& closed_eol,
                 hls::stream<result_word>& result, ap_uint<32> n_beats, ap_uint<32>& frames);

@@ -165,11 +165,16 @@ void stream_stage(hls::stream<video_beat>& video, hls::stream<Token>& tokens, hl
                   ap_uint<LIRS_REG_EQ_THR_WIDTH> eq_thr, ap_uint<LIRS_REG_CS_THR_WIDTH> cs_thr,
                   ap_uint<LIRS_REG_ISO_THR_WIDTH> iso_thr, ap_uint<LIRS_REG_MIN_AREA_WIDTH> min_area,
                   ap_uint<LIRS_REG_REF_ANGLE_WIDTH> ref_angle, ap_uint<LIRS_REG_MIN_BLOB_WIDTH> min_blob,
+                  LIRS_REMC_ARGS
                   ap_uint<32> n_beats, ap_uint<1> soft_reset, ap_uint<32>& id, ap_uint<32>& config,
                   ap_uint<32>& capacity, ap_uint<32>& dropped, ap_uint<LIRS_REG_STATUS_WIDTH>& status) {
     static State st;  // all zero at power-up: the reset state
     const Regs live = {ctrl,   threshold, frame_h,  alpha,     iter_limit, eq_thr,
-                       cs_thr, iso_thr,   min_area, ref_angle, min_blob};
+                       cs_thr, iso_thr,   min_area, ref_angle, min_blob,
+#if LIRS_REMC
+                       {remc_a11, remc_a12, remc_a13, remc_a21, remc_a22, remc_a23, remc_a31, remc_a32}
+#endif
+    };
     if (soft_reset) {
         st.fr.open = false;
         st.next_id = 0;
@@ -187,7 +192,7 @@ BEATS:
     id = LIRS_REG_ID_RESET;
     config = ap_uint<32>(XW) | ap_uint<32>(YW) << 4 | ap_uint<32>(RW) << 8 | ap_uint<32>(N_LINES) << 16 |
              ap_uint<32>(LIRS_LAYOUT_VERSION) << 24;
-    capacity = ap_uint<32>(MAX_PARTS) | ap_uint<32>(MAX_RUNS) << 16;
+    capacity = ap_uint<32>(MAX_PARTS) | ap_uint<32>(REMC) << 8 | ap_uint<32>(MAX_RUNS) << 16;
     dropped = st.dropped;
     status = st.fr.open ? 1 : 0;  // bit 1 (post-frame busy) reads 0: the invocation ends with the engine idle
 }

@@ -18,8 +18,14 @@ using lirs_vec::Case;
 using lirs_vec::Event;
 using lirs_vec::Words;
 
-// The rw registers, in the order of lirs_core's arguments.
-enum { CTRL, THRESHOLD, FRAME_H, ALPHA, ITER_LIMIT, EQ_THR, CS_THR, ISO_THR, MIN_AREA, REF_ANGLE, MIN_BLOB, N_REGS };
+// The rw registers, in the order of lirs_core's arguments; the REMC registers only in REMC builds.
+enum {
+    CTRL, THRESHOLD, FRAME_H, ALPHA, ITER_LIMIT, EQ_THR, CS_THR, ISO_THR, MIN_AREA, REF_ANGLE, MIN_BLOB,
+#if LIRS_REMC
+    REMC_A11, REMC_A12, REMC_A13, REMC_A21, REMC_A22, REMC_A23, REMC_A31, REMC_A32,
+#endif
+    N_REGS
+};
 
 struct Reg {
     const char* name;
@@ -28,11 +34,25 @@ struct Reg {
 
 #define REG(NAME) {#NAME, LIRS_REG_##NAME##_RESET}
 const Reg REGS[N_REGS] = {REG(CTRL),    REG(THRESHOLD), REG(FRAME_H),  REG(ALPHA),     REG(ITER_LIMIT), REG(EQ_THR),
-                          REG(CS_THR),  REG(ISO_THR),   REG(MIN_AREA), REG(REF_ANGLE), REG(MIN_BLOB)};
+                          REG(CS_THR),  REG(ISO_THR),   REG(MIN_AREA), REG(REF_ANGLE), REG(MIN_BLOB),
+#if LIRS_REMC
+                          REG(REMC_A11), REG(REMC_A12), REG(REMC_A13), REG(REMC_A21), REG(REMC_A22),
+                          REG(REMC_A23), REG(REMC_A31), REG(REMC_A32),
+#endif
+};
 
+// The registers of the REMC option (layout.toml): in a build without it their offsets are unmapped, and
+// a write to them is ignored, as in the model.
+const char* const OPTIONAL_REGS[] = {"REMC_A11", "REMC_A12", "REMC_A13", "REMC_A21",
+                                     "REMC_A22", "REMC_A23", "REMC_A31", "REMC_A32"};
+constexpr int IGNORED = -2;
+
+// The register's index, IGNORED for an option's register this build lacks, -1 for no writable register.
 int reg_index(const std::string& name) {
     for (int r = 0; r < N_REGS; r++)
         if (name == REGS[r].name) return r;
+    for (const char* opt : OPTIONAL_REGS)
+        if (name == opt) return IGNORED;
     return -1;
 }
 
@@ -56,6 +76,10 @@ class Host {
         ap_uint<LIRS_REG_STATUS_WIDTH> status;
         lirs_core(video_, result_, regs_[CTRL], regs_[THRESHOLD], regs_[FRAME_H], regs_[ALPHA], regs_[ITER_LIMIT],
                   regs_[EQ_THR], regs_[CS_THR], regs_[ISO_THR], regs_[MIN_AREA], regs_[REF_ANGLE], regs_[MIN_BLOB],
+#if LIRS_REMC
+                  regs_[REMC_A11], regs_[REMC_A12], regs_[REMC_A13], regs_[REMC_A21], regs_[REMC_A22],
+                  regs_[REMC_A23], regs_[REMC_A31], regs_[REMC_A32],
+#endif
                   ap_uint<32>(video_.size()), soft_reset, id, config, capacity, frames, dropped, status);
         if (soft_reset) since_reset_ = 0;
         while (!result_.empty()) {
@@ -69,10 +93,12 @@ class Host {
             }
         }
         return word_.empty() && video_.empty() && frames == since_reset_ && id == LIRS_REG_ID_RESET &&
-               capacity == (uint32_t(lirs::MAX_PARTS) | uint32_t(lirs::MAX_RUNS) << 16);
+               capacity == (uint32_t(lirs::MAX_PARTS) | uint32_t(lirs::REMC) << 8 | uint32_t(lirs::MAX_RUNS) << 16);
     }
 
-    void write(int reg, uint64_t value) { regs_[reg] = uint32_t(value); }
+    void write(int reg, uint64_t value) {
+        if (reg != IGNORED) regs_[reg] = uint32_t(value);
+    }
 
     void reset_regs() {
         for (int r = 0; r < N_REGS; r++) regs_[r] = REGS[r].reset;
@@ -101,11 +127,12 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string path = argv[argc - 1];
-    const int params[5] = {lirs::MAX_W, lirs::MAX_H, lirs::MAX_RUNS, lirs::N_LINES, lirs::MAX_PARTS};
+    const int params[lirs_vec::N_PARAMS] = {lirs::MAX_W,   lirs::MAX_H,     lirs::MAX_RUNS,
+                                            lirs::N_LINES, lirs::MAX_PARTS, lirs::REMC};
     Case c;
     std::string err = lirs_vec::read_case(path, params, c);
     for (const Event& e : c.events)
-        if (err.empty() && !e.reg.empty() && reg_index(e.reg) < 0) err = "no writable register " + e.reg;
+        if (err.empty() && !e.reg.empty() && reg_index(e.reg) == -1) err = "no writable register " + e.reg;
     if (!err.empty()) {
         std::fprintf(stderr, "lirs_hls: %s: %s\n", path.c_str(), err.c_str());
         return 2;
@@ -122,7 +149,8 @@ int main(int argc, char** argv) {
         }
     }
     ok &= host.run(c.beats.size() / 2, false);
-    if (!ok) std::fprintf(stderr, "%s: the record stream or the FRAMES/ID registers are malformed\n", path.c_str());
+    if (!ok)
+        std::fprintf(stderr, "%s: the record stream or the FRAMES/ID/CAPACITY registers are malformed\n", path.c_str());
     for (size_t i = 0; i < host.records.size(); i++) lirs_vec::print_record(i, host.records[i]);
     if (!check) return ok ? 0 : 1;
     return ok && lirs_vec::check_records(path, host.records, c.expected) == 0 ? 0 : 1;

@@ -19,6 +19,10 @@ namespace lirs_vec {
 
 typedef std::vector<uint32_t> Words;
 
+// The `params` line: MAX_W MAX_H MAX_RUNS N_LINES MAX_PARTS REMC.
+constexpr int N_PARAMS = 6;
+const char* const MAGIC = "lirs-vectors 3";
+
 struct Field {
     const char* name;
     int word, lsb, width;
@@ -72,13 +76,14 @@ inline std::string differences(const Words& got, const Words& want) {
     return out;
 }
 
-// Reads a case; `params` are this build's MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS. Returns "" or what
-// is wrong.
-inline std::string read_case(const std::string& path, const int params[5], Case& c) {
+// Reads a case; `params` are this build's MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS, REMC. Returns "" or
+// what is wrong.
+inline std::string read_case(const std::string& path, const int params[N_PARAMS], Case& c) {
     std::ifstream in(path);
     if (!in) return "cannot read";
     std::string line;
-    if (!std::getline(in, line) || line != "lirs-vectors 2") return "not a lirs vector file";
+    if (!std::getline(in, line) || line != MAGIC)
+        return std::string("not a lirs vector file (the first line must be '") + MAGIC + "')";
     const std::string dir = path.find('/') == std::string::npos ? "" : path.substr(0, path.rfind('/') + 1);
     uint64_t n_beats = 0;
     while (std::getline(in, line)) {
@@ -86,9 +91,13 @@ inline std::string read_case(const std::string& path, const int params[5], Case&
         std::string key;
         if (!(f >> key) || key[0] == '#' || key == "inter") continue;
         if (key == "params") {
-            int p[5] = {0, 0, 0, 0, 0};
-            f >> p[0] >> p[1] >> p[2] >> p[3] >> p[4];
-            if (!std::equal(p, p + 5, params)) {
+            int p[N_PARAMS] = {0, 0, 0, 0, 0, 0};
+            for (int k = 0; k < N_PARAMS; k++) f >> p[k];
+            if (f.fail()) return "malformed line: " + line;
+            if (p[5] != params[5])
+                return p[5] ? "a case for a core with REMC = 1, but this build has no REMC"
+                            : "a case for a core with REMC = 0, but this build has REMC";
+            if (!std::equal(p, p + N_PARAMS, params)) {
                 char msg[200];
                 std::snprintf(msg, sizeof msg, "params %d %d %d %d %d, but this build has %d %d %d %d %d", p[0],
                               p[1], p[2], p[3], p[4], params[0], params[1], params[2], params[3], params[4]);

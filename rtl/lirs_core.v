@@ -8,7 +8,8 @@ module lirs_core #(
     parameter MAX_H    = 2048,
     parameter MAX_RUNS = 4096,
     parameter N_LINES  = 2,
-    parameter MAX_PARTS = 16
+    parameter MAX_PARTS = 16,
+    parameter REMC     = 0                 // 1: REMC, the perspective correction (SPEC 4.10; CAPACITY bit 8)
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -45,11 +46,20 @@ module lirs_core #(
     wire [7:0]  cfg_threshold;
     wire [15:0] cfg_frame_h, page_data;
     wire [31:0] dropped;
-    wire [4:0]  page_addr;
+    wire [5:0]  page_addr;
     wire [1:0]  page_busy;
     wire        in_frame, busy, sof, sof_bank, desc_bank;
     reg  [31:0] frames;
     reg         rec_end;
+
+    generate
+        if (REMC != 0 && REMC != 1) begin : g_bad_remc
+`ifndef __ICARUS__
+            $error("%m: REMC = %0d must be 0 or 1", REMC);
+`endif
+            lirs_invalid_parameter u_stop ();
+        end
+    endgenerate
 
     // FRAMES counts a record one cycle after its last word, so that no 32-bit increment sits behind
     // the record handshake (tlast is a block RAM output where result_pack's buffer is one, e.g. iCE40)
@@ -62,7 +72,8 @@ module lirs_core #(
             if (rec_end) frames <= frames + 32'd1;
         end
 
-    lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) regs (
+    lirs_regs #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS),
+                .REMC(REMC)) regs (
         .clk(clk), .rst(rst),
         .s_axil_awaddr(s_axil_awaddr), .s_axil_awvalid(s_axil_awvalid), .s_axil_awready(s_axil_awready),
         .s_axil_wdata(s_axil_wdata), .s_axil_wstrb(s_axil_wstrb), .s_axil_wvalid(s_axil_wvalid),
@@ -112,7 +123,8 @@ module lirs_core #(
     assign post_clk = clk;
 `endif
 
-    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) post (
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS),
+                 .REMC(REMC)) post (
         .clk(post_clk), .rst(rst),
         .desc_valid(desc_valid), .desc_ready(desc_ready),
         .desc_frame_id(desc_frame_id), .desc_flags(desc_flags), .desc_width(desc_width),

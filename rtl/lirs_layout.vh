@@ -72,6 +72,30 @@
 `define LIRS_REG_CAPACITY 8'h54  // ro: [7:0] MAX_PARTS, [8] REMC, [31:16] MAX_RUNS
 `define LIRS_REG_CAPACITY_RESET 32'h0
 `define LIRS_REG_CAPACITY_WIDTH 32
+`define LIRS_REG_REMC_A11 8'h60  // rw, REMC builds only: REMC coefficient a11, signed, in units of 2^-28
+`define LIRS_REG_REMC_A11_RESET 32'h10000000
+`define LIRS_REG_REMC_A11_WIDTH 32
+`define LIRS_REG_REMC_A12 8'h64  // rw, REMC builds only: REMC coefficient a12, signed, in units of 2^-28
+`define LIRS_REG_REMC_A12_RESET 32'h0
+`define LIRS_REG_REMC_A12_WIDTH 32
+`define LIRS_REG_REMC_A13 8'h68  // rw, REMC builds only: REMC coefficient a13, signed, in units of 2^-12 pixel
+`define LIRS_REG_REMC_A13_RESET 32'h0
+`define LIRS_REG_REMC_A13_WIDTH 32
+`define LIRS_REG_REMC_A21 8'h6C  // rw, REMC builds only: REMC coefficient a21, signed, in units of 2^-28
+`define LIRS_REG_REMC_A21_RESET 32'h0
+`define LIRS_REG_REMC_A21_WIDTH 32
+`define LIRS_REG_REMC_A22 8'h70  // rw, REMC builds only: REMC coefficient a22, signed, in units of 2^-28
+`define LIRS_REG_REMC_A22_RESET 32'h10000000
+`define LIRS_REG_REMC_A22_WIDTH 32
+`define LIRS_REG_REMC_A23 8'h74  // rw, REMC builds only: REMC coefficient a23, signed, in units of 2^-12 pixel
+`define LIRS_REG_REMC_A23_RESET 32'h0
+`define LIRS_REG_REMC_A23_WIDTH 32
+`define LIRS_REG_REMC_A31 8'h78  // rw, REMC builds only: REMC coefficient a31, signed, in units of 2^-40 per pixel
+`define LIRS_REG_REMC_A31_RESET 32'h0
+`define LIRS_REG_REMC_A31_WIDTH 32
+`define LIRS_REG_REMC_A32 8'h7C  // rw, REMC builds only: REMC coefficient a32, signed, in units of 2^-40 per pixel
+`define LIRS_REG_REMC_A32_RESET 32'h0
+`define LIRS_REG_REMC_A32_WIDTH 32
 
 `define LIRS_FIELD_FLAGS_WORD 0
 `define LIRS_FIELD_FLAGS_LSB 0

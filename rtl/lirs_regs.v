@@ -7,8 +7,8 @@
 // are both valid.
 //
 // The registers are latched at each SOF: CTRL, THRESHOLD and FRAME_H by frame_ctrl; the post-frame
-// ones (ALPHA .. MIN_BLOB) into the page of the SOF's line-table bank, a block RAM the post-frame
-// stage reads (page_*: 16-bit halves at {bank, word address, half}, data two cycles after the
+// ones (ALPHA .. MIN_BLOB, then the REMC matrix in builds with REMC) into the page of the SOF's
+// line-table bank, a block RAM the post-frame stage reads (page_*: 16-bit halves at {bank, word address, half}, data two cycles after the
 // address). A page is copied through the read multiplexer, one half a cycle, after the SOF; until it
 // is complete, page_busy holds the bank's descriptor back and AXI requests wait. A write taken in the
 // SOF's cycle or the one before applies after the page is copied, as a latch in the SOF's cycle would.
@@ -17,7 +17,8 @@ module lirs_regs #(
     parameter MAX_H    = 2048,
     parameter MAX_RUNS = 4096,
     parameter N_LINES  = 2,
-    parameter MAX_PARTS = 16
+    parameter MAX_PARTS = 16,
+    parameter REMC     = 0                  // 1: the REMC matrix registers (SPEC 4.10)
 ) (
     input  wire        clk,
     input  wire        rst,
@@ -45,7 +46,7 @@ module lirs_regs #(
     input  wire        sof_bank,         // ... into this line-table bank
     output wire [1:0]  page_busy,        // per bank: its page is not yet copied
     input  wire        page_bank,
-    input  wire [4:0]  page_addr,        // {word address, half}
+    input  wire [5:0]  page_addr,        // {word address, half}
     output wire [15:0] page_data,
     input  wire [31:0] frames,
     input  wire [31:0] dropped,
@@ -55,26 +56,37 @@ module lirs_regs #(
 `include "lirs_widths.vh"
     localparam VERSION = `LIRS_LAYOUT_VERSION;
     localparam [31:0] CONFIG = {VERSION[7:0], 4'd0, N_LINES[3:0], 3'd0, RW[4:0], YW[3:0], XW[3:0]};
-    localparam [31:0] CAPACITY = {MAX_RUNS[15:0], 8'd0, MAX_PARTS[7:0]};
+    localparam [31:0] CAPACITY = {MAX_RUNS[15:0], 7'd0, REMC[0], MAX_PARTS[7:0]};
 
     function [31:0] mask(input integer width);
         mask = 32'hFFFFFFFF >> (32 - width);
     endfunction
     // The registers in map order: rw ones first (index k of cfg_*), then the read-only words.
-    localparam NRW = 11, NREG = 17;
-    localparam [8*NREG-1:0] ADDRS = {`LIRS_REG_CAPACITY, `LIRS_REG_STATUS, `LIRS_REG_DROPPED, `LIRS_REG_FRAMES,
-        `LIRS_REG_CONFIG, `LIRS_REG_ID, `LIRS_REG_MIN_BLOB, `LIRS_REG_REF_ANGLE, `LIRS_REG_MIN_AREA,
-        `LIRS_REG_ISO_THR, `LIRS_REG_CS_THR, `LIRS_REG_EQ_THR, `LIRS_REG_ITER_LIMIT, `LIRS_REG_ALPHA,
-        `LIRS_REG_FRAME_H, `LIRS_REG_THRESHOLD, `LIRS_REG_CTRL};
-    localparam [32*NRW-1:0] RESETS = {`LIRS_REG_MIN_BLOB_RESET, `LIRS_REG_REF_ANGLE_RESET, `LIRS_REG_MIN_AREA_RESET,
+    // With REMC, the correction matrix follows MIN_BLOB among the rw ones (and in the page).
+    localparam NRW = 11 + 8 * REMC, NREG = NRW + 6;
+    localparam [8*6-1:0]  RO_ADDRS = {`LIRS_REG_CAPACITY, `LIRS_REG_STATUS, `LIRS_REG_DROPPED, `LIRS_REG_FRAMES,
+        `LIRS_REG_CONFIG, `LIRS_REG_ID};
+    localparam [8*19-1:0] RW_ADDRS = {`LIRS_REG_REMC_A32, `LIRS_REG_REMC_A31, `LIRS_REG_REMC_A23, `LIRS_REG_REMC_A22, `LIRS_REG_REMC_A21, `LIRS_REG_REMC_A13, `LIRS_REG_REMC_A12, `LIRS_REG_REMC_A11,
+        `LIRS_REG_MIN_BLOB, `LIRS_REG_REF_ANGLE, `LIRS_REG_MIN_AREA, `LIRS_REG_ISO_THR, `LIRS_REG_CS_THR,
+        `LIRS_REG_EQ_THR, `LIRS_REG_ITER_LIMIT, `LIRS_REG_ALPHA, `LIRS_REG_FRAME_H, `LIRS_REG_THRESHOLD, `LIRS_REG_CTRL};
+    localparam [32*19-1:0] RW_RESETS = {`LIRS_REG_REMC_A32_RESET, `LIRS_REG_REMC_A31_RESET, `LIRS_REG_REMC_A23_RESET, `LIRS_REG_REMC_A22_RESET, `LIRS_REG_REMC_A21_RESET, `LIRS_REG_REMC_A13_RESET, `LIRS_REG_REMC_A12_RESET, `LIRS_REG_REMC_A11_RESET,
+        `LIRS_REG_MIN_BLOB_RESET, `LIRS_REG_REF_ANGLE_RESET, `LIRS_REG_MIN_AREA_RESET,
         `LIRS_REG_ISO_THR_RESET, `LIRS_REG_CS_THR_RESET, `LIRS_REG_EQ_THR_RESET, `LIRS_REG_ITER_LIMIT_RESET,
         `LIRS_REG_ALPHA_RESET, `LIRS_REG_FRAME_H_RESET, `LIRS_REG_THRESHOLD_RESET, `LIRS_REG_CTRL_RESET};
     // rw registers keep only their width (the rest of the word is constant zero)
-    localparam [32*NRW-1:0] MASKS = {mask(`LIRS_REG_MIN_BLOB_WIDTH), mask(`LIRS_REG_REF_ANGLE_WIDTH),
-        mask(`LIRS_REG_MIN_AREA_WIDTH),
+    localparam [32*19-1:0] RW_MASKS = {mask(`LIRS_REG_REMC_A32_WIDTH), mask(`LIRS_REG_REMC_A31_WIDTH), mask(`LIRS_REG_REMC_A23_WIDTH), mask(`LIRS_REG_REMC_A22_WIDTH), mask(`LIRS_REG_REMC_A21_WIDTH), mask(`LIRS_REG_REMC_A13_WIDTH), mask(`LIRS_REG_REMC_A12_WIDTH), mask(`LIRS_REG_REMC_A11_WIDTH),
+        mask(`LIRS_REG_MIN_BLOB_WIDTH), mask(`LIRS_REG_REF_ANGLE_WIDTH), mask(`LIRS_REG_MIN_AREA_WIDTH),
         mask(`LIRS_REG_ISO_THR_WIDTH), mask(`LIRS_REG_CS_THR_WIDTH), mask(`LIRS_REG_EQ_THR_WIDTH),
         mask(`LIRS_REG_ITER_LIMIT_WIDTH), mask(`LIRS_REG_ALPHA_WIDTH), mask(`LIRS_REG_FRAME_H_WIDTH),
         mask(`LIRS_REG_THRESHOLD_WIDTH), mask(`LIRS_REG_CTRL_WIDTH)};
+    function [8*NREG-1:0] addr_map(input integer n);   // the build's registers: its rw ones, then the ro
+        integer i;
+        for (i = 0; i < n; i = i + 1)
+            addr_map[8 * i +: 8] = (i < NRW) ? RW_ADDRS[8 * i +: 8] : RO_ADDRS[8 * (i - NRW) +: 8];
+    endfunction
+    localparam [8*NREG-1:0] ADDRS  = addr_map(NREG);
+    localparam [32*NRW-1:0] RESETS = RW_RESETS[32*NRW-1:0];
+    localparam [32*NRW-1:0] MASKS  = RW_MASKS[32*NRW-1:0];
     function [NREG-1:0] decode(input [7:0] addr);   // one-hot register of a word address, or none
         integer i;
         for (i = 0; i < NREG; i = i + 1) decode[i] = (addr == ADDRS[8 * i +: 8]);
@@ -155,13 +167,13 @@ module lirs_regs #(
     // cycle after c_go. A write that comes before the page applies by then: once the pages before
     // it are copied, at the latest in the cycle c_go. A read in flight keeps its select for the cycle
     // of its data.
-    localparam P_FIRST = 3, P_LAST = NRW - 1;            // ALPHA .. MIN_BLOB
+    localparam P_FIRST = 3, P_LAST = NRW - 1;            // ALPHA .. MIN_BLOB (.. REMC_A32)
     localparam [NREG-1:0] SEL_FIRST = 1 << P_FIRST;
     reg        c_on, c_bank, c_h, last_sof;
-    reg [3:0]  c_k;
+    reg [4:0]  c_k;
     wire       c_old  = need[~last_sof] ? ~last_sof : last_sof;   // the bank of the oldest waiting page
     wire       c_go   = ~c_on & (need != 2'b00);
-    wire       c_end  = c_on & c_h & (c_k == P_LAST[3:0]);
+    wire       c_end  = c_on & c_h & (c_k == P_LAST[4:0]);
     always @(posedge clk) begin
         if (rst) begin
             r_go          <= 1'b0;
@@ -182,11 +194,11 @@ module lirs_regs #(
         end
         if (c_go) begin
             c_bank <= c_old;
-            c_k    <= P_FIRST[3:0];
+            c_k    <= P_FIRST[4:0];
             c_h    <= 1'b0;
         end else if (c_on) begin
             c_h <= ~c_h;
-            if (c_h) c_k <= c_k + 4'd1;
+            if (c_h) c_k <= c_k + 5'd1;
         end
         if (c_go) r_sel <= SEL_FIRST;
         else if (c_on & c_h) r_sel <= r_sel << 1;
@@ -196,9 +208,9 @@ module lirs_regs #(
     genvar g;
     generate
         for (g = P_FIRST; g <= P_LAST; g = g + 1) begin : page_word
-            if (ADDRS[8 * g +: 8] >= 8'h40) begin : g_bad_page
+            if (ADDRS[8 * g +: 8] >= 8'h80) begin : g_bad_page
 `ifndef __ICARUS__
-                $error("%m: the register at 0x%02h lies outside the 16 words of a page", ADDRS[8 * g +: 8]);
+                $error("%m: the register at 0x%02h lies outside the 32 words of a page", ADDRS[8 * g +: 8]);
 `endif
                 lirs_invalid_parameter u_stop ();
             end
@@ -207,9 +219,9 @@ module lirs_regs #(
 
     // The pages: a register at its word address, written a cycle after its read (registered: the
     // read multiplexer does not reach the block RAM); a page is busy until its last write
-    wire [3:0]  c_word = ADDRS[8 * c_k + 2 +: 4];
+    wire [4:0]  c_word = ADDRS[8 * c_k + 2 +: 5];
     reg         p_we;
-    reg  [5:0]  p_addr;
+    reg  [6:0]  p_addr;
     reg  [15:0] p_data;
     reg  [1:0]  p_busy;                 // need | the bank of p_we, as a flip-flop (it gates the descriptor)
     always @(posedge clk) begin
@@ -219,7 +231,7 @@ module lirs_regs #(
         p_busy <= rst ? 2'b00 : ((need | sofs) & ~({1'b0, c_end} << c_bank)) | ({1'b0, c_on} << c_bank);
     end
     assign page_busy = p_busy;
-    sdp_ram #(.DEPTH(64), .DW(16)) u_pages (
+    sdp_ram #(.DEPTH(128), .DW(16)) u_pages (
         .clk(clk), .we(p_we), .waddr(p_addr), .wdata(p_data), .raddr({page_bank, page_addr}), .rdata(page_data));
 `ifdef FORMAL
     // AXI4-Lite slave properties (SymbiYosys, rtl/formal/lirs_regs.sby). As the top of a proof the
@@ -309,9 +321,9 @@ module lirs_regs #(
         // a waiting page is what the registers are, or will be once a write before it applies
         for (fb = 0; fb < 2; fb = fb + 1)
             if (need[fb]) assert(((w_go && !pre[fb]) ? f_applied : rw) == f_page[fb]);
-        assert(p_busy == (need | ({1'b0, p_we} << p_addr[5])));
+        assert(p_busy == (need | ({1'b0, p_we} << p_addr[6])));
         if (c_on) begin
-            assert(c_k >= P_FIRST[3:0] && c_k <= P_LAST[3:0] && need[c_bank] && r_sel == 1 << c_k);
+            assert(c_k >= P_FIRST[4:0] && c_k <= P_LAST[4:0] && need[c_bank] && r_sel == 1 << c_k);
             assert(rw == f_page[c_bank] && (!w_go || pre[c_bank]));
             assert((c_h ? rword[31:16] : rword[15:0]) == f_page[c_bank][32 * c_k + 16 * c_h +: 16]);
         end

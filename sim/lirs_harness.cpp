@@ -20,6 +20,10 @@
 #include "lirs_vectors.h"
 #include "verilated.h"
 
+#ifndef LIRS_REMC
+#define LIRS_REMC 0  // the core's REMC parameter (engine_rtl passes it with the others)
+#endif
+
 namespace {
 
 using lirs_vec::Case;
@@ -30,6 +34,9 @@ const std::map<std::string, uint32_t> kRegs = {
     {"ALPHA", LIRS_REG_ALPHA},         {"ITER_LIMIT", LIRS_REG_ITER_LIMIT}, {"EQ_THR", LIRS_REG_EQ_THR},
     {"CS_THR", LIRS_REG_CS_THR},       {"ISO_THR", LIRS_REG_ISO_THR},     {"MIN_AREA", LIRS_REG_MIN_AREA},
     {"REF_ANGLE", LIRS_REG_REF_ANGLE},     {"MIN_BLOB", LIRS_REG_MIN_BLOB},
+    {"REMC_A11", LIRS_REG_REMC_A11},   {"REMC_A12", LIRS_REG_REMC_A12},   {"REMC_A13", LIRS_REG_REMC_A13},
+    {"REMC_A21", LIRS_REG_REMC_A21},   {"REMC_A22", LIRS_REG_REMC_A22},   {"REMC_A23", LIRS_REG_REMC_A23},
+    {"REMC_A31", LIRS_REG_REMC_A31},   {"REMC_A32", LIRS_REG_REMC_A32},
 };
 
 [[noreturn]] void fail(const std::string& msg) {
@@ -204,7 +211,9 @@ int main(int argc, char** argv) {
         else if (a[0] != '+') path = a;
     }
     if (path.empty()) fail("usage: lirs_rtl [--check] [--backpressure PERCENT] [--seed N] CASE.vec");
-    const int params[5] = {LIRS_MAX_W, LIRS_MAX_H, LIRS_MAX_RUNS, LIRS_N_LINES, LIRS_MAX_PARTS};
+    // a case for the other REMC build is refused (read_case says so)
+    const int params[lirs_vec::N_PARAMS] = {LIRS_MAX_W, LIRS_MAX_H, LIRS_MAX_RUNS, LIRS_N_LINES, LIRS_MAX_PARTS,
+                                            LIRS_REMC};
     Case c;
     std::string err = lirs_vec::read_case(path, params, c);
     for (const Event& e : c.events)

@@ -32,7 +32,7 @@ module tb_table_walk #(
     sdp_ram #(.DEPTH(1024), .DW(16)) regs_a (.clk(clk), .we(we), .waddr(wa), .wdata(wd), .raddr(ra), .rdata(da));
     sdp_ram #(.DEPTH(1024), .DW(16)) regs_b (.clk(clk), .we(we), .waddr(wa), .wdata(wd), .raddr(rb), .rdata(db));
     table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) dut (
-        .clk(clk), .rst(rst), .start(start), .with_overlap(with_overlap), .moments(moments), .n_runs(n_runs),
+        .clk(clk), .rst(rst), .start(start), .with_overlap(with_overlap), .moments(moments), .run(1'b0), .n_runs(n_runs),
         .part_root(part_root), .rd_addr(rd_addr), .rd_data(rd_data), .rd_root(rd_root), .done(done), .rf_ra(ra), .rf_rb(rb), .rf_da(da), .rf_db(db), .rf_we(we), .rf_wa(wa),
         .rf_wd(wd));
 endmodule

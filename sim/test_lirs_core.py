@@ -6,7 +6,8 @@ AXI4-Lite at their positions in the stream. Stimulus: constrained-random frames 
 configurations (random_frames), the widest and the tallest frames of the parameters with parts in the
 far corner and far from the origin (stream_tb.edge_masks), frames of 0 to MAX_PARTS + 1 parts and specks
 (parts_frames), the shapes that stress the labelling (stress_frames), library workpieces (scene_frames),
-every fault of SPEC 3.1 (fault_cases), all back to back. LIRS_SEED replays a run.
+every fault of SPEC 3.1 (fault_cases), all back to back; a core built with REMC gets a random correction
+matrix before each frame (with_remc). LIRS_SEED replays a run.
 """
 
 import copy
@@ -21,7 +22,7 @@ from cocotbext.axi import AxiLiteBus, AxiLiteMaster, AxiStreamBus, AxiStreamSink
 import simlib
 import stream_tb as tb
 from lirs.fixed.cases import (fault_cases, frame_events, gray_frame, parts_frames, random_config, random_frames,
-                              random_part, scene_frames, stress_frames)
+                              random_part, scene_frames, stress_frames, with_remc)
 from lirs.fixed.core import Core
 from lirs.fixed.layout import REGS, RECORD_WORDS
 from lirs.fixed.params import Params
@@ -33,7 +34,8 @@ AXIL_CYCLES = 64                     # an AXI4-Lite access without pauses: lirs_
 
 def core_params():
     p = tb.params()
-    return Params(p.MAX_W, p.MAX_H, p.MAX_RUNS, int(os.environ["PARAM_N_LINES"]), int(os.environ["PARAM_MAX_PARTS"]))
+    return Params(p.MAX_W, p.MAX_H, p.MAX_RUNS, int(os.environ["PARAM_N_LINES"]), int(os.environ["PARAM_MAX_PARTS"]),
+                  int(os.environ["PARAM_REMC"]))
 
 
 def edge_frames(rng, p):
@@ -56,6 +58,8 @@ def stimulus(rng, p):
         events += scene_frames("plate", (17.0, 200.5), (120,), seed) + scene_frames("key", (300.0,), (90,), seed)
     for case in fault_cases(p).values():
         events += case
+    if p.REMC:
+        events = with_remc(events, rng)
     model = Core(p)
     expected, counts = [], []
     for ev in events:
@@ -263,8 +267,11 @@ async def reset_while_a_record_leaves(dut):
     await wait_status(axil, 0xFFFFFFFF, bound, "STATUS not idle")
 
 
-@pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS", [(2048, 2048, 4096, 2, 16), (64, 48, 40, 3, 3)])
-def test_lirs_core(MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS):
+# the REMC build's run (its post-frame program passes over each part's runs, ~13 minutes): make sim only
+@pytest.mark.parametrize("MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS, REMC",
+                         [(2048, 2048, 4096, 2, 16, 0), (64, 48, 40, 3, 3, 0)]
+                         + ([(2048, 2048, 4096, 2, 16, 1)] if simlib.level() == "full" else []))
+def test_lirs_core(MAX_W, MAX_H, MAX_RUNS, N_LINES, MAX_PARTS, REMC):
     sources = [str(simlib.REPO / s) for s in synth.CORE_SOURCES]
     simlib.run("lirs_core", sources, dict(MAX_W=MAX_W, MAX_H=MAX_H, MAX_RUNS=MAX_RUNS, N_LINES=N_LINES,
-                                          MAX_PARTS=MAX_PARTS))
+                                          MAX_PARTS=MAX_PARTS, REMC=REMC))

@@ -24,11 +24,13 @@ import stream_tb as tb
 from lirs.fixed.layout import OPTIONAL, REGS, VERSION
 from lirs.fixed.params import Params
 from lirs.fixed.stream import FrameCtrl
+from lirs.program.ports import OPTIONAL_PAGED
 
-# the core of rtl/ is built without the optional parts: their registers are unmapped offsets
-BUILT = {name: reg for name, reg in REGS.items() if name not in OPTIONAL}
+# a core built without an optional part leaves its registers unmapped offsets
+REMC = int(os.environ.get("PARAM_REMC", "0"))
+BUILT = {name: reg for name, reg in REGS.items() if name not in OPTIONAL or REMC}
 RW = [name for name, (_, access, _, _) in BUILT.items() if access == "rw"]
-STREAM_SIDE, PAGED = tb.STREAM_REGS, tb.POST_REGS
+STREAM_SIDE, PAGED = tb.STREAM_REGS, tb.POST_REGS + (OPTIONAL_PAGED if REMC else ())
 PAGE_CYCLES = 2 * len(PAGED) + 8                     # a copy, its start and a write that goes first
 OFFSETS = {off: name for name, (off, _, _, _) in BUILT.items()}
 UNMAPPED = [a for a in range(0, 256, 4) if a not in OFFSETS]
@@ -41,7 +43,7 @@ AXIL_CYCLES = 3 * PAUSE_PERIOD + 32
 
 def params():
     return Params(**{k: int(os.environ[f"PARAM_{k}"])
-                     for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")})
+                     for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS", "REMC")})
 
 
 
@@ -85,7 +87,7 @@ class Bench:
             return config_word(params())
         if name == "CAPACITY":
             p = params()
-            return p.MAX_PARTS | p.MAX_RUNS << 16
+            return p.MAX_PARTS | p.REMC << 8 | p.MAX_RUNS << 16
         return self.ro.get(name, 0)
 
     async def write(self, offset, data):
@@ -270,11 +272,11 @@ async def pages_latch_at_sof(dut):
     await wr                                          # its last request is answered too
 
 
-PARAMS = [(2048, 2048, 4096, 2, 16), (16, 4096, 65535, 8, 255), (100, 37, 2, 1, 1)]
+PARAMS = [(2048, 2048, 4096, 2, 16, 0), (16, 4096, 65535, 8, 255, 0), (100, 37, 2, 1, 1, 0), (2048, 2048, 4096, 2, 16, 1)]
 
 
-@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts", PARAMS)
-def test_lirs_regs(max_w, max_h, max_runs, n_lines, max_parts):
+@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts,remc", PARAMS)
+def test_lirs_regs(max_w, max_h, max_runs, n_lines, max_parts, remc):
     simlib.run("lirs_regs", ["lirs_regs.v", "sdp_ram.v"],
-               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines, "MAX_PARTS": max_parts},
-               test_module="test_lirs_regs")
+               {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines, "MAX_PARTS": max_parts,
+                "REMC": remc}, test_module="test_lirs_regs")

@@ -6,7 +6,8 @@ The frames are FrameData of lirs.fixed.stream.FrameCtrl for drawn parts of every
 empty, too small, centrosymmetric, isotropic, no split, a full table) and frames of several parts
 (lirs.fixed.cases.parts_frames) under random configurations; the bench writes each frame's runs into a
 line-table model, shows the descriptor until the stage frees it, and takes the records with random
-backpressure. Every wait is bounded by the frame's own latency bound.
+backpressure. Every wait is bounded by the frame's own latency bound. The REMC build gets a random
+correction matrix per frame (the identity one in four).
 """
 
 import math
@@ -22,7 +23,8 @@ from cocotb.triggers import FallingEdge, RisingEdge, Timer, with_timeout
 
 import simlib
 import stream_tb as tb
-from lirs.fixed.cases import parts_frames
+from lirs.fixed import remc as fixed_remc
+from lirs.fixed.cases import parts_frames, random_remc
 from lirs.fixed.core import frame_beats
 from lirs.fixed.layout import FLAGS
 from lirs.fixed.params import Params
@@ -40,6 +42,7 @@ OUTCOMES = ["empty", "too_small", "centrosymmetric", "isotropic", "no_split", "t
 CLOCK_NS = 10
 LABEL_CYCLES = 96                        # part_label: at most this per run of the table (sim/test_part_label.py)
 MOMENT_CYCLES = 300                      # a moments pass: at most this per run of the table (sim/test_table_walk.py)
+RUN_CYCLES = 60                          # a run pass: its start, the run's read and writes, its end
 
 
 def draw(rng, kind, h, w):
@@ -93,6 +96,9 @@ def configure(rng, fc, p, kind):
         regs["CS_THR"] = 64225
     if kind == "isotropic":
         regs["ISO_THR"] = 1311
+    if p.REMC:
+        regs.update({"REMC_" + k: v for k, v in fixed_remc.IDENTITY.items()} if rng.randrange(4) == 0 else
+                    random_remc(np.random.default_rng(rng.randrange(1 << 32)), min(p.MAX_W, 600), min(p.MAX_H, 600)))
     for name, value in regs.items():
         fc.write(name, value)
 
@@ -153,13 +159,15 @@ def pass_bound(y):
 def cycle_bound(fd, p, machine):
     """Descriptor to last record word, a bound from the frame: the labelling, and per record the
     instructions the program executes (each at most 12 cycles of overhead and 72 slots), the moments pass
-    and the walks (each over the whole table), the record's words with the sink's pauses."""
+    and the walks (each over the whole table), the REMC run passes (each read of a run and four writes;
+    a pass over the part's runs reads the table once), the record's words with the sink's pauses."""
     records = len(machine.run_frame(fd, p))
     steps, machine.steps = machine.steps, 0
     passes = sum(e.startswith("walk") for e in machine.events)
+    runs = machine.events.count("take_run")
     y = fd.runs[0][:p.MAX_RUNS]
-    return (LABEL_CYCLES * len(y) + 16 + 84 * steps + passes * pass_bound(y)
-            + records * (MOMENT_CYCLES * len(y) + 34 * 8 + 200))
+    return (LABEL_CYCLES * len(y) + 16 + 84 * steps + passes * pass_bound(y) + RUN_CYCLES * runs
+            + records * ((MOMENT_CYCLES + (p.N_LINES + 1) * p.REMC) * len(y) + 34 * 8 + 200))
 
 
 def latency_bound(p, h=None, w=None):
@@ -172,6 +180,8 @@ def latency_bound(p, h=None, w=None):
     runs = min(p.MAX_RUNS, h * ((w + 1) // 2))
     per_record = (MOMENT_CYCLES * runs + 84 * step_bound(p.N_LINES) + p.N_LINES * pass_cycles(runs, h)
                   + 34 * 8 + 200)
+    if p.REMC:                             # its program, and a run pass per run for the moments and each line
+        per_record += (84 * step_bound(p.N_LINES, runs) + (p.N_LINES + 1) * ((RUN_CYCLES + 1) * runs + RUN_CYCLES))
     return LABEL_CYCLES * runs + 16 + max(1, min(p.MAX_PARTS, runs)) * per_record
 
 
@@ -219,7 +229,7 @@ class Bench:
     def __init__(self, dut, p, rng, pause=0.4):
         self.dut, self.p, self.rng = dut, p, rng
         self.sink = RecordSink(dut, rng, pause)
-        self.machine = Machine(program())
+        self.machine = Machine(program(p.REMC))
         self.released = 0
         self.bound = 0                                   # of the frame submitted last
         self.records = []                                # (frame, expected record) in order
@@ -264,8 +274,11 @@ class Bench:
             dut.wd_run.value = (int(y[i]) << (2 * p.XW)) | (int(b[i]) << p.XW) | int(a[i])
             await FallingEdge(dut.clk)
         dut.we_run.value = 0
-        fields = {name: v for name, v in descriptor_fields(fd, p).items() if name != "n_lines"}
+        fields = {name: v for name, v in descriptor_fields(fd, p).items()
+                  if name not in ("n_lines", "cent_w") and not name.startswith("remc_")}
         fields.update(n_runs=len(y), y_f=int(fd.runs[0][p.MAX_RUNS]) if full else 0)
+        dut.desc_remc.value = sum(fixed_remc.signed32(fd.regs.get("REMC_" + k, v)) % (1 << 32) << (32 * i)
+                                  for i, (k, v) in enumerate(fixed_remc.IDENTITY.items()))
         for name, value in fields.items():
             getattr(dut, f"desc_{name}").value = value
         dut.desc_valid.value = 1
@@ -288,7 +301,8 @@ class Bench:
 
 
 def params():
-    return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS")))
+    return Params(*(int(os.environ[f"PARAM_{k}"]) for k in ("MAX_W", "MAX_H", "MAX_RUNS", "N_LINES", "MAX_PARTS",
+                                                           "REMC")))
 
 
 def outcomes(fd, p):
@@ -319,7 +333,9 @@ async def records_match_model(dut):
             frames.append(make_frame(rng, fc, p, kind, rng.choice([12, 40, 100, 600])))
             seen |= outcomes(frames[-1], p)
     records = sum(len(part_label(fd, p)) for fd in frames)
-    dut._log.info(f"{len(frames)} frames, {records} records, flags seen: {sorted(seen)}")
+    corrected = sum(post_frame(pd, p).inter.get("remc") is not None for fd in frames for pd in part_label(fd, p))
+    dut._log.info(f"{len(frames)} frames, {records} records ({corrected} corrected), flags seen: {sorted(seen)}")
+    assert corrected >= len(frames) // 3 if p.REMC else corrected == 0
 
     async def checker():
         for fd in frames:
@@ -356,12 +372,12 @@ async def reset_recovers(dut):
 
 
 def configs():
-    out = [(2048, 2048, 4096, 2, 16), (64, 48, 200, 4, 3), (256, 128, 1024, 1, 1)]
-    return out + ([(4096, 4096, 65535, 8, 255), (16, 16, 2, 3, 2), (100, 37, 8, 8, 16)]
+    out = [(2048, 2048, 4096, 2, 16, 0), (64, 48, 200, 4, 3, 0), (256, 128, 1024, 1, 1, 0), (2048, 2048, 4096, 2, 16, 1)]
+    return out + ([(4096, 4096, 65535, 8, 255, 0), (16, 16, 2, 3, 2, 0), (100, 37, 8, 8, 16, 0), (64, 48, 200, 4, 3, 1)]
                   if simlib.level() == "full" else [])
 
 
-@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts", configs())
-def test_post_frame(max_w, max_h, max_runs, n_lines, max_parts):
+@pytest.mark.parametrize("max_w,max_h,max_runs,n_lines,max_parts,remc", configs())
+def test_post_frame(max_w, max_h, max_runs, n_lines, max_parts, remc):
     simlib.run("tb_post_frame", SOURCES, {"MAX_W": max_w, "MAX_H": max_h, "MAX_RUNS": max_runs, "N_LINES": n_lines,
-                                          "MAX_PARTS": max_parts}, test_module="test_post_frame")
+                                          "MAX_PARTS": max_parts, "REMC": remc}, test_module="test_post_frame")

@@ -191,7 +191,7 @@ CASES = [
     Case("remc-shape", "measure {plate} --remc {bad_shape}", 2, ("must be 3x3, not 2x2",)),
     Case("remc-singular", "measure {plate} --remc {singular}", 2, ("singular or ill-conditioned",)),
     Case("remc-missing", "measure {plate} --remc {tmp}/missing.json", 2, ("cannot read correction matrix",)),
-    Case("remc-rtl", "measure {plate} --remc {remc_mild} --engine rtl", 2, ("rtl core is built without REMC",)),
+    Case("remc-rtl", "measure {plate} --remc {remc_mild} --engine rtl --json", 0, (), check_remc_fixed),
     Case("remc-horizon-fixed", "measure {plate} --remc {remc_steep} --engine fixed", 2,
          ("< 1/4 inside the 500x400 frame, beyond the core's REMC range",)),
     Case("remc-coefficient-fixed", "measure {plate} --remc {remc_far} --engine fixed", 2,

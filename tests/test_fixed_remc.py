@@ -140,5 +140,5 @@ def test_registers_refuse_matrices_beyond_the_core():
         remc.to_registers([[1, 0, 0], [0, 1, 0], [-0.0005, 0, 1]], 1628, 1236)
     a = np.array([[1.02, -0.03, 5.5], [0.01, 0.97, -4.25], [3e-5, -5e-5, 1.0]])
     assert remc.from_registers(remc.to_registers(a, 1628, 1236)) == pytest.approx(a, rel=0, abs=2.0 ** -29)
-    with pytest.raises(LirsError, match="built without REMC"):
-        engines.measure_image(plates(1)[0], CFG, "rtl", remc=a)
+    with pytest.raises(LirsError, match="built without REMC"):     # a core built with REMC = 0
+        engines.measure_image(plates(1)[0], CFG, "fixed", params=Params(), remc=a)

@@ -20,6 +20,7 @@ FULL = os.environ.get("LIRS_FORMAL") == "full"
 # (sby file, task, long)
 CHECKS = [
     ("lirs_regs", "prf", False),
+    ("lirs_regs", "prf_remc", False),
     ("lirs_regs", "cvr", False),
     ("lirs_stream", "bmc", False),
     ("lirs_stream", "cvr", False),

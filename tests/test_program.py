@@ -8,7 +8,10 @@ import re
 import numpy as np
 import pytest
 
-from lirs.fixed.cases import fault_cases, parts_frames, random_frames, scene_frames
+from lirs.fixed import remc as fixed_remc
+from lirs.fixed.cases import (fault_cases, frame_events, parts_frames, random_frames, random_remc, scene_frames,
+                              with_remc)
+from lirs.fixed.layout import FLAGS
 from lirs.fixed.core import frame_beats
 from lirs.fixed.params import Params
 from lirs.fixed.parts import part_label
@@ -68,6 +71,42 @@ def test_records_equal_the_model(p):
 # the order of a frame's events: one descriptor, a record per kept part (or one), one bank
 EVENT_ORDER = re.compile(r"take_frame free_descriptor label_parts( take_part( walk_overlap| walk_split)*"
                          r" send_record)+ release_table")
+# with REMC, take_run passes over the part's runs: one for its moments, one per candidate line
+REMC_EVENT_ORDER = re.compile(r"take_frame free_descriptor label_parts( take_part( take_run)*"
+                              r"( walk_overlap| walk_split| take_run)* send_record)+ release_table")
+
+
+@pytest.mark.parametrize("p", [Params(REMC=1), Params(64, 48, 40, 3, REMC=1), Params(4096, 4096, 65535, 8, REMC=1)],
+                         ids=lambda p: f"{p.MAX_W}x{p.MAX_H}-{p.MAX_RUNS}-{p.N_LINES}")
+def test_remc_records_equal_the_model(p):
+    """The REMC build's program (SPEC 4.10) against lirs.fixed: every field of every record, random
+    matrices changed between frames, the identity (REMC off), parts beyond the correction's range, several
+    parts a frame and the faults; the instructions within step_bound."""
+    rng = np.random.default_rng(5)
+    events = random_frames(21, 30, p) + parts_frames(22, 10, p) + sum(fault_cases(p).values(), [])
+    if p.MAX_W >= 400 and p.MAX_H >= 300:
+        events += scene_frames("plate", (17.0, 200.5), (60, 240), 11) + scene_frames("key", (300.0,), (150,), 11)
+    events = with_remc(events, rng)
+    if p.MAX_W >= 400:                      # |e| > 1/8 over a large part: measured uncorrected
+        img = np.zeros((300, 400), np.uint8)
+        img[20:280, 30:370] = 200
+        events += frame_events(img, random_remc(np.random.default_rng(0), 400, 300)
+                               | {"REMC_A31": int(1.8e-3 * 2 ** fixed_remc.PERSP_FRAC)})
+    m = Machine(program(remc=1), poison=np.random.default_rng(5))
+    flagged = corrected = 0
+    for fd in frames(events, p):
+        pds = part_label(fd, p)
+        want = [post_frame(pd, p) for pd in pds]
+        m.steps = 0
+        got = m.run_frame(fd, p)
+        assert m.steps <= sum(step_bound(p.N_LINES, len(pd.runs[0])) for pd in pds), f"frame {fd.frame_id}"
+        assert len(got) == len(want), f"frame {fd.frame_id}"
+        for g, w in zip(got, want):
+            assert g == w.words, {k: (v, w.fields[k]) for k, v in unpack(g).items() if v != w.fields[k]}
+            flagged += bool(w.fields["flags"] >> FLAGS["remc_range"] & 1)
+            corrected += w.inter.get("remc") is not None
+        assert REMC_EVENT_ORDER.fullmatch(" ".join(m.events)), m.events
+    assert corrected >= 30 and (flagged >= 1 or p.MAX_W < 400)
 
 
 def compile_text(src):
@@ -125,7 +164,7 @@ def test_take_part_loads_each_part_then_zeros():
     m.kept, m.seen = list(pds), []
     assert len(m.run()) == len(pds) + 1
     assert m.seen == [part_fields(pd) for pd in pds] + [dict.fromkeys(ports.PART_VARS, 0)]
-    vh = ports_vh(program())
+    vh = ports_vh(program(), program(remc=1))
     assert all(f"V_{v.upper()} = {program().symbols[v].addr}," in vh for v in ports.PART_VARS)
 
 

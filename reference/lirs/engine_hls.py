@@ -3,7 +3,8 @@
 
 `run_events(events, params)` writes the events as a golden-vector case without expected records
 (the format of lirs.fixed.vectors), replays it with hls/'s runner `lirs_hls`, built by `make -C hls` on
-first use for the parameter set, and returns the 34 record words of every frame.
+first use for the parameter set (with REMC = 1 the REMC build, LIRS_REMC=1), and returns the 36 record
+words of every frame.
 """
 
 import subprocess
@@ -19,11 +20,17 @@ HLS_DIR = ROOT / "hls"
 
 
 def build_dir(params):
-    """The runner's folder: build/hls for the default parameters, a subfolder for any other set."""
+    """The runner's folder: build/hls for the default parameters, build/hls/remc for them with REMC (the
+    REMC build of `make -C hls csim`), a subfolder for any other set."""
     base = ROOT / "build" / "hls"
     if params == Params():
         return base
-    return base / f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+    if params == Params(REMC=1):
+        return base / "remc"
+    name = f"{params.MAX_W}x{params.MAX_H}-runs{params.MAX_RUNS}-lines{params.N_LINES}"
+    if params.MAX_PARTS != Params().MAX_PARTS:
+        name += f"-parts{params.MAX_PARTS}"
+    return base / (name + ("-remc" if params.REMC else ""))
 
 
 def _last_line(text, fallback):
@@ -36,7 +43,8 @@ def runner(params=None):
     params = params or Params()
     out = build_dir(params)
     cmd = ["make", "-s", "-C", str(HLS_DIR), f"BUILD={out}", f"MAX_W={params.MAX_W}", f"MAX_H={params.MAX_H}",
-           f"MAX_RUNS={params.MAX_RUNS}", f"N_LINES={params.N_LINES}"]
+           f"MAX_RUNS={params.MAX_RUNS}", f"N_LINES={params.N_LINES}", f"MAX_PARTS={params.MAX_PARTS}",
+           f"REMC={params.REMC}"]
     try:
         with build_lock(out):
             done = subprocess.run(cmd, capture_output=True, text=True)

@@ -171,12 +171,13 @@ def fit_roi(part, params):
 
 
 def core_params(engine, params, remc):
-    """The core the engine simulates: the default build, or the REMC build for the model with a matrix."""
+    """The core the engine simulates: the default build, or with a matrix the REMC build (the model's,
+    hls/ with LIRS_REMC=1, rtl/ with REMC=1)."""
     if remc is None:
         return params or Params()
-    if engine in ("rtl", "hls") or (params and not params.REMC):
-        raise LirsError(f"the {engine} core is built without REMC (CAPACITY bit 8 is 0); measure with "
-                        "--remc through --engine fixed or float")
+    if params and not params.REMC:
+        raise LirsError(f"the {engine} core with these parameters is built without REMC (CAPACITY bit 8 is 0); "
+                        "build it with REMC = 1 to measure with --remc")
     return params or Params(REMC=1)
 
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import board, engine_rtl
+from . import board, engine_rtl, remc
 from .bench import PAPER_MS, bench_frame
 from .config import LirsConfig
 from .engines import registers
@@ -27,7 +27,8 @@ from .fixed.cases import frame_events
 from .fixed.params import Params
 from .fixed.post import unpack
 from .fixed.vectors import parse_records, write_case
-from .scene import Placement, Scene, render
+from .pose_error import tilted_camera
+from .scene import Placement, Scene, render, render_chessboard
 
 ROOT = engine_rtl.ROOT
 OUT = ROOT / "build" / "hwbench"
@@ -40,11 +41,10 @@ PART_SIZES = (40, 100, 200, 400, 700, 1000)       # longest extent of the plate,
 SUMMARY_RE = re.compile(r"(\d+) records, (\d+) beats in (\d+) cycles \((\d+) input stalls\), ([\d.]+) Mbeat/s")
 
 
-def harness(name, events):
+def harness(name, events, params=Params()):
     """Write case `name` (with the golden model's records) and replay it with --check.
 
     Returns (command, summary dict, [(record fields, latency cycles)])."""
-    params = Params()
     write_case(OUT, name, events, params)
     exe = engine_rtl.runner(params)
     vec = OUT / f"{name}.vec"
@@ -123,6 +123,22 @@ def rows(summary_path=SUMMARY):
         h = f["ymax"] - f["ymin"] + 1
         row(f"post-frame latency, part of {h} rows, {f['n_runs']} runs", lat, "cycles", cmd)
 
+    # the REMC build with the matrix of a camera tilted by (8, 8) degrees: the post-frame program passes
+    # over the part's runs once for its moments and once a candidate line
+    tilt = tilt_registers(8.0, 8.0)
+    events = []
+    for size in PART_SIZES:
+        events += frame_events(frame(size), {**regs, **tilt})
+    cmd, s, recs = harness("latency_remc", events, Params(REMC=1))
+    for f, lat in recs:
+        h = f["ymax"] - f["ymin"] + 1
+        row(f"REMC build: post-frame latency, part of {h} rows, {f['n_runs']} runs (the frame time is {W * H} "
+            "cycles)", lat, "cycles", cmd)
+    beats = frame_events(frame(), {**regs, **tilt})
+    cmd, s, recs = harness("back_to_back_remc", beats + [beats[-1]] * (BACK_TO_BACK - 1), Params(REMC=1))
+    row(f"REMC build: {BACK_TO_BACK} back-to-back frames of a {recs[0][0]['ymax'] - recs[0][0]['ymin'] + 1}-row "
+        "part: input stalls", s["stalls"], "cycles", cmd)
+
     fmax = synth_fmax(summary_path)
     for target, mhz, cmd in fmax:
         ms = W * H / (mhz * 1e3)
@@ -135,6 +151,14 @@ def rows(summary_path=SUMMARY):
     row(f"ULX3S link limit: {link} bytes per {W}x{H} frame at {board.BAUD / 1e6:g} Mbaud, 10 bits per byte "
         "(computed)", round(board.BAUD / 10 / link, 3), "frames/s", "lirs board send IMAGE --port /dev/ttyUSB0")
     return out
+
+
+def tilt_registers(a, b):
+    """The REMC registers of the matrix `lirs calibrate` finds for a camera tilted by (a, b) degrees."""
+    pose = tilted_camera(a, b)
+    board_img, _ = render_chessboard(pose, (9, 6), 10.0, blur_sigma=0.7)
+    matrix, _ = remc.calibrate(board_img, (9, 6))
+    return remc.to_registers(matrix, W, H)
 
 
 def parts_frame(n, size=190.0):
@@ -160,14 +184,14 @@ def worst_case_frame(n, runs, w, h):
 
 
 def synth_fmax(path):
-    """[(target, MHz, command)]: the slowest clock of the ECP5 core (speed grades 6 and 8) and of the ULX3S
-    bitstream, if built."""
+    """[(target, MHz, command)]: the slowest clock of the ECP5 core (speed grades 6 and 8, and with REMC)
+    and of the ULX3S bitstream, if built."""
     try:
         targets = json.loads(Path(path).read_text())["targets"]
     except (OSError, ValueError, KeyError):
         return []
     out = []
-    for name in ("ecp5-25k", "ecp5-25k-8", "ulx3s"):
+    for name in ("ecp5-25k", "ecp5-25k-8", "ecp5-25k-remc", "ulx3s"):
         t = targets.get(name)
         if t and t["fmax_mhz"]:
             mhz = min(t["fmax_mhz"].values())

@@ -66,6 +66,8 @@ class Target:
 TARGETS = {
     "ecp5-25k": Target("ecp5", ECP5_25K, "lirs_core", 150),
     "ecp5-25k-8": Target("ecp5", ECP5_25K_8, "lirs_core", 150),
+    # the REMC build (SPEC 4.10): the post-frame program with the correction
+    "ecp5-25k-remc": Target("ecp5", ECP5_25K, "lirs_core", 150, params=dict(REMC=1)),
     "ice40-hx8k": Target("ice40", ["--hx8k", "--package", "ct256"], "lirs_synth_top", 50, extra=[THIN_TOP]),
     # VGA-sized: 640x480, 1024 runs, at VGA's pixel clock
     "ice40-up5k": Target("ice40", ["--up5k", "--package", "sg48"], "lirs_synth_top", 25, extra=[THIN_TOP],
@@ -75,7 +77,7 @@ TARGETS = {
     "ecp5-25k-stream": Target("ecp5", ECP5_25K, "lirs_stream", 150, takes=("MAX_W", "MAX_H", "MAX_RUNS")),
     "ecp5-25k-post": Target("ecp5", ECP5_25K, "post_frame", 150),
 }
-DEFAULT_TARGETS = ["ecp5-25k", "ecp5-25k-8", "ice40-hx8k", "ice40-up5k"]
+DEFAULT_TARGETS = ["ecp5-25k", "ecp5-25k-8", "ecp5-25k-remc", "ice40-hx8k", "ice40-up5k"]
 
 # nextpnr cell types behind the four headline resources
 RESOURCE_CELLS = {

@@ -2,41 +2,42 @@
 `default_nettype none
 // A free post_seq for rtl/formal/post_frame.sby: the program's writes, reads and walks' timing are any
 // values, and only its event order is kept (post_frame.lst main, per frame: take_frame,
-// free_descriptor, label_parts, then per record take_part, any walks and send_record, then
+// free_descriptor, label_parts, then per record take_part, any walks and take_runs and send_record, then
 // release_table; each event holds until ev_ready). This
 // module replaces rtl/post/post_seq.v in that check, so the check covers every program with that order.
 module post_seq #(
+    parameter AW         = 10,
     parameter PROG_DEPTH = 512,
     parameter REGS_DEPTH = 1024,
-    parameter PW         = 49,
+    parameter PW         = 17 + 3 * AW,
     parameter [PROG_DEPTH*PW-1:0] PROG = 0,
     parameter [REGS_DEPTH*16-1:0] REGS = 0
 ) (
     input  wire        clk,
     input  wire        rst,
-    output wire [9:0]  in_addr,
+    output wire [AW-1:0]  in_addr,
     input  wire [15:0] in_data,
     output reg         out_we,
-    output reg  [9:0]  out_addr,
+    output reg  [AW-1:0]  out_addr,
     output reg  [15:0] out_data,
     output wire        ev_valid,
-    output wire [2:0]  ev_code,
+    output wire [3:0]  ev_code,
     input  wire        ev_ready,
     input  wire        ext_en,
-    input  wire [9:0]  ext_ra, ext_rb,
+    input  wire [AW-1:0]  ext_ra, ext_rb,
     output wire [15:0] ext_da, ext_db,
     input  wire        ext_we,
-    input  wire [9:0]  ext_wa,
+    input  wire [AW-1:0]  ext_wa,
     input  wire [15:0] ext_wd
 );
-    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_LABEL = 3'd2, E_PART = 3'd3, E_WALK_OV = 3'd4,
-                     E_WALK = 3'd5, E_RELEASE = 3'd6, E_SEND = 3'd7;
-    (* anyseq *) reg [9:0]  f_in_addr;
+    localparam [3:0] E_TAKE = 4'd0, E_FREE = 4'd1, E_LABEL = 4'd2, E_PART = 4'd3, E_WALK_OV = 4'd4,
+                     E_WALK = 4'd5, E_RELEASE = 4'd6, E_SEND = 4'd7, E_RUN = 4'd8;
+    (* anyseq *) reg [AW-1:0]  f_in_addr;
     (* anyseq *) reg        f_we;
-    (* anyseq *) reg [9:0]  f_addr;
+    (* anyseq *) reg [AW-1:0]  f_addr;
     (* anyseq *) reg [15:0] f_data, f_da, f_db;
     (* anyseq *) reg        f_valid;
-    (* anyseq *) reg [2:0]  f_code;
+    (* anyseq *) reg [3:0]  f_code;
     assign in_addr  = f_in_addr;
     assign ev_valid = f_valid;
     assign ev_code  = f_code;
@@ -67,7 +68,7 @@ module post_seq #(
             3'd1: assume(ev_code == E_FREE);
             3'd2: assume(ev_code == E_LABEL);
             3'd3: assume(ev_code == E_PART);
-            3'd4: assume(ev_code == E_WALK_OV || ev_code == E_WALK || ev_code == E_SEND);
+            3'd4: assume(ev_code == E_WALK_OV || ev_code == E_WALK || ev_code == E_RUN || ev_code == E_SEND);
             default: assume(ev_code == E_PART || ev_code == E_RELEASE);
         endcase
     always @(posedge clk) if (f_past && !$past(rst) && !rst && $past(ev_valid && !ev_ready))

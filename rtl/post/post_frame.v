@@ -12,11 +12,13 @@
 //                 close the next frame; the line-table port now reads this frame's bank), label_parts
 //                 (part_label on the bank), take_part (the next kept part: its root for the walks, its
 //                 cut flag into V_CUT, and table_walk's moments pass; nothing once the parts are done),
-//                 walk_overlap and walk_split (a table_walk pass over the part), release_table
+//                 walk_overlap and walk_split (a table_walk pass over the part), take_run (REMC: the
+//                 part's next run, a table_walk run pass), release_table
 //                 (rd_release: the bank is free), send_record (result_pack sends the record; waits for a
 //                 free record buffer)
 // Every port is 16-bit limbs at the addresses of lirs/program/ports.py (post_ports.vh); fields narrower
-// than their limbs read as zero-extended.
+// than their limbs read as zero-extended. REMC = 1 runs the program built with REMC (SPEC 4.10), with
+// 11-bit addresses.
 module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, desc_width, desc_height,
                    desc_n_runs, desc_y_f, cfg_addr, cfg_data, rd_addr, rd_data, rd_release, m_axis_rec_tdata,
                    m_axis_rec_tvalid, m_axis_rec_tready, m_axis_rec_tlast, busy);
@@ -25,9 +27,25 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     parameter MAX_RUNS  = 4096;
     parameter N_LINES   = 2;
     parameter MAX_PARTS = 16;
+    parameter REMC      = 0;
 `include "lirs_widths.vh"
 `include "post_ports.vh"
 `include "post_frame_prog.vh"
+`include "post_frame_remc_prog.vh"
+    // the build's program and register-file image (the REMC build's are the larger)
+    localparam SEQ_AW    = REMC ? POST_REMC_AW : POST_AW;
+    localparam SEQ_DEPTH = REMC ? POST_REMC_PROG_DEPTH : POST_PROG_DEPTH;
+    localparam SEQ_REGS  = REMC ? POST_REMC_REGS_DEPTH : POST_REGS_DEPTH;
+    localparam SEQ_PW    = REMC ? POST_REMC_PW : POST_PW;
+    localparam PROG_BITS = POST_REMC_PROG_DEPTH * POST_REMC_PW, REGS_BITS = POST_REMC_REGS_DEPTH * 16;
+    /* verilator lint_off WIDTHEXPAND */              // the default build's, zero-extended to that size
+    localparam [PROG_BITS-1:0] BASE_PROG = POST_PROG;
+    localparam [REGS_BITS-1:0] BASE_REGS = POST_REGS;
+    /* verilator lint_on WIDTHEXPAND */
+    localparam [PROG_BITS-1:0] ANY_PROG = REMC ? POST_REMC_PROG : BASE_PROG;
+    localparam [REGS_BITS-1:0] ANY_REGS = REMC ? POST_REMC_REGS : BASE_REGS;
+    localparam [SEQ_DEPTH*SEQ_PW-1:0] SEQ_PROG = ANY_PROG[SEQ_DEPTH*SEQ_PW-1:0];
+    localparam [SEQ_REGS*16-1:0]      SEQ_INIT = ANY_REGS[SEQ_REGS*16-1:0];
 
     input  wire              clk;
     input  wire              rst;
@@ -39,7 +57,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     input  wire [15:0]       desc_height;
     input  wire [RW-1:0]     desc_n_runs;
     input  wire [YW-1:0]     desc_y_f;
-    output wire [4:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
+    output wire [5:0]        cfg_addr;         // the frame's register page (lirs_regs): {word, half}
     input  wire [15:0]       cfg_data;         // ... two cycles after the address
     output wire [RW-1:0]     rd_addr;
     input  wire [YW+2*XW-1:0] rd_data;
@@ -53,24 +71,24 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES),
                         .MAX_PARTS(MAX_PARTS)) u_check ();
     localparam [3:0] LINES = N_LINES[3:0];
-    localparam [2:0] E_TAKE = 3'd0, E_FREE = 3'd1, E_LABEL = 3'd2, E_PART = 3'd3, E_WALK_OV = 3'd4, E_WALK = 3'd5,
-                     E_RELEASE = 3'd6, E_SEND = 3'd7;
+    localparam [3:0] E_TAKE = 4'd0, E_FREE = 4'd1, E_LABEL = 4'd2, E_PART = 4'd3, E_WALK_OV = 4'd4, E_WALK = 4'd5,
+                     E_RELEASE = 4'd6, E_SEND = 4'd7, E_RUN = 4'd8;
     localparam AW = $clog2(MAX_RUNS);
     localparam PW = $clog2(MAX_PARTS + 1);
     localparam KW = $clog2((MAX_PARTS < 2) ? 2 : MAX_PARTS);
     localparam integer MIN_BLOB_AT = PIN_DESC_MIN_BLOB - PIN_PAGE_BASE;
-    localparam [4:0] MIN_BLOB_PAGE = MIN_BLOB_AT[4:0];     // its {word, half} in the page
+    localparam [5:0] MIN_BLOB_PAGE = MIN_BLOB_AT[5:0];     // its {word, half} in the page
 
     // ---------------------------------------------------------------- the engine
-    wire [9:0]  in_addr, out_addr, x_ra, x_rb, x_wa;
+    wire [SEQ_AW-1:0] in_addr, out_addr, x_ra, x_rb, x_wa;
     wire [15:0] out_data, x_da, x_db, x_wd;
     reg  [15:0] in_data;
     wire        out_we, ev_valid, ev_ready, x_we, ext_en, w_we;
-    wire [9:0]  w_wa;
+    wire [SEQ_AW-1:0] w_wa;
     wire [15:0] w_wd;
-    wire [2:0]  ev_code;
-    post_seq #(.PROG_DEPTH(POST_PROG_DEPTH), .REGS_DEPTH(POST_REGS_DEPTH), .PW(POST_PW), .PROG(POST_PROG),
-               .REGS(POST_REGS)) u_seq (
+    wire [3:0]  ev_code;
+    post_seq #(.AW(SEQ_AW), .PROG_DEPTH(SEQ_DEPTH), .REGS_DEPTH(SEQ_REGS), .PW(SEQ_PW), .PROG(SEQ_PROG),
+               .REGS(SEQ_INIT)) u_seq (
         .clk(clk), .rst(rst), .in_addr(in_addr), .in_data(in_data), .out_we(out_we), .out_addr(out_addr),
         .out_data(out_data), .ev_valid(ev_valid), .ev_code(ev_code), .ev_ready(ev_ready),
         .ext_en(ext_en), .ext_ra(x_ra), .ext_rb(x_rb), .ext_da(x_da), .ext_db(x_db), .ext_we(x_we),
@@ -81,9 +99,9 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     // reads no port after free_descriptor; lirs.program.machine checks it); zero limbs cost nothing.
     // The registers latched at the frame's SOF are ports from PIN_PAGE_BASE: its page in lirs_regs,
     // {word address, half} (post_ports.vh).
-    wire         cfg_hit = (in_addr[9:5] == PIN_PAGE_BASE[9:5]);
+    wire         cfg_hit = (in_addr[SEQ_AW-1:6] == PIN_PAGE_BASE[SEQ_AW-1:6]);
     reg          tk_on;                                 // take_frame reads MIN_BLOB from the page
-    assign       cfg_addr = tk_on ? MIN_BLOB_PAGE : in_addr[4:0];
+    assign       cfg_addr = tk_on ? MIN_BLOB_PAGE : in_addr[5:0];
     wire [PW-1:0] pl_parts;
     wire [15:0]  pl_specks, pl_dropped;
     reg  [16*16-1:0] dflat;
@@ -94,6 +112,7 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         dflat[16*PIN_DESC_WIDTH +: 16]         = desc_width;
         dflat[16*PIN_DESC_HEIGHT +: 16]        = desc_height;
         dflat[16*PIN_DESC_N_LINES +: 4]        = LINES;
+        dflat[16*PIN_DESC_CENT_W +: 5]         = CENT_W[4:0];
         dflat[16*PIN_PART_PARTS +: PW]         = pl_parts;
         dflat[16*PIN_PART_SPECKS +: 16]        = pl_specks;
         dflat[16*PIN_PART_PARTS_DROPPED +: 16] = pl_dropped;
@@ -142,17 +161,18 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
     reg           kp_cut_q;
     assign ev_ready = ev_ok;                           // registered: nothing reaches the engine's sequencer
     wire ev_done = ev_valid && ev_ok;
-    wire walk_ev = ev_code == E_WALK_OV || ev_code == E_WALK || (ev_code == E_PART && pt_mom);
+    wire run_ev = REMC && ev_code == E_RUN;
+    wire walk_ev = ev_code == E_WALK_OV || ev_code == E_WALK || run_ev || (ev_code == E_PART && pt_mom);
     assign ext_en = walk_started || cut_we;            // the engine waits in the event meanwhile
     assign x_we = w_we || cut_we;                      // table_walk's write port and the flag's are
-    assign x_wa = w_wa | (cut_we ? V_CUT[9:0] : 10'd0); // zero while idle
+    assign x_wa = w_wa | (cut_we ? V_CUT[SEQ_AW-1:0] : {SEQ_AW{1'b0}}); // zero while idle
     assign x_wd = w_wd | {15'd0, cut_we && kp_cut_q};
     always @(posedge clk) begin
         ev_ok <= ev_valid && !ev_ok && !rst &&
                  ((ev_code == E_TAKE) ? tk_done :
                   (ev_code == E_LABEL) ? pl_started && pl_done && !pl_go :
                   (ev_code == E_PART) ? pt_on && pt_n == 3'd4 && (!pt_mom || (walk_started && walk_done && !walk_go)) :
-                  (ev_code == E_WALK_OV || ev_code == E_WALK) ? walk_started && walk_done && !walk_go :
+                  (ev_code == E_WALK_OV || ev_code == E_WALK || run_ev) ? walk_started && walk_done && !walk_go :
                   (ev_code == E_SEND) ? send_ok : 1'b1);
         // take_frame: the descriptor's run count, overflow line and the page's MIN_BLOB
         tk_on <= ev_valid && ev_code == E_TAKE && desc_valid && !tk_done && !rst && !(tk_on && tk_n == 2'd3);
@@ -202,8 +222,9 @@ module post_frame (clk, rst, desc_valid, desc_ready, desc_frame_id, desc_flags, 
         .specks(pl_specks), .dropped(pl_dropped), .kp_addr(kp[KW-1:0]), .kp_root(kp_root), .kp_cut(kp_cut),
         .rt_addr(w_rd_addr[AW-1:0]), .rt_root(rd_root));
 
-    table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_walk (
+    table_walk #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .RF_AW(SEQ_AW)) u_walk (
         .clk(clk), .rst(rst), .start(walk_go), .with_overlap(ev_code == E_WALK_OV), .moments(ev_code == E_PART),
+        .run(run_ev),
         .n_runs(n_runs), .part_root(part_root),
         .rd_addr(w_rd_addr), .rd_data(rd_data), .rd_root(rd_root), .done(walk_done), .rf_ra(x_ra), .rf_rb(x_rb),
         .rf_da(x_da), .rf_db(x_db), .rf_we(w_we), .rf_wa(w_wa), .rf_wd(w_wd));

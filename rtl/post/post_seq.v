@@ -19,27 +19,31 @@
 module post_seq #(
     parameter PROG_DEPTH = 512,
     parameter REGS_DEPTH = 1024,
-    parameter PW         = 47,                         // instruction word (isa.WORD_W)
+    parameter AW         = 10,                         // an address (isa.ADDR_W, REMC_ADDR_W)
+    parameter PW         = 17 + 3 * AW,                // instruction word (isa.word_w)
     parameter [PROG_DEPTH*PW-1:0] PROG = 0,            // the program, word 0 first
     parameter [REGS_DEPTH*16-1:0] REGS = 0             // the register file's initial image (constants)
 ) (
     input  wire        clk,
     input  wire        rst,
-    output wire [9:0]  in_addr,                        // input ports: data three cycles after the address
+    output wire [AW-1:0]  in_addr,                        // input ports: data three cycles after the address
     input  wire [15:0] in_data,
     output reg         out_we,                         // output ports
-    output reg  [9:0]  out_addr,
+    output reg  [AW-1:0]  out_addr,
     output reg  [15:0] out_data,
     output wire        ev_valid,                       // an event waits for ev_ready
-    output wire [2:0]  ev_code,
+    output wire [3:0]  ev_code,
     input  wire        ev_ready,
     input  wire        ext_en,                         // during an event, another unit uses the register
-    input  wire [9:0]  ext_ra, ext_rb,                 // file: both read ports and the write port
+    input  wire [AW-1:0]  ext_ra, ext_rb,                 // file: both read ports and the write port
     output wire [15:0] ext_da, ext_db,
     input  wire        ext_we,
-    input  wire [9:0]  ext_wa,
+    input  wire [AW-1:0]  ext_wa,
     input  wire [15:0] ext_wd
 );
+    // the instruction's fields (isa.fields): op, d, a, b, n, na, nb, sa, sb, xa, rs
+    localparam F_D = 4, F_A = F_D + AW, F_B = F_A + AW, F_N = F_B + AW, F_NA = F_N + 3, F_NB = F_NA + 3,
+               F_SA = F_NB + 3, F_XA = F_SA + 2;
     localparam PCW = $clog2(PROG_DEPTH);
     localparam RAW = $clog2(REGS_DEPTH);
     localparam [3:0] O_ADD = 4'd0, O_SUB = 4'd1, O_AND = 4'd2, O_OR = 4'd3, O_MUL = 4'd4, O_SHIFT = 4'd5,
@@ -54,15 +58,15 @@ module post_seq #(
         .clk(clk), .we(1'b0), .waddr({PCW{1'b0}}), .wdata({PW{1'b0}}), .raddr(rom_addr), .rdata(rom_q));
 
     reg  [3:0]     op;
-    reg  [9:0]     f_d, f_b;                           // the instruction's fields
-    reg  [9:0]     f_a, f_an, a_first;                 // f_an: + na - 1, SHIFT's and BITLEN's first slot
+    reg  [AW-1:0]     f_d, f_b;                           // the instruction's fields
+    reg  [AW-1:0]     f_a, f_an, a_first;                 // f_an: + na - 1, SHIFT's and BITLEN's first slot
     reg            f_xa;
     reg  [3:0]     n1, na1, nb1;                       // limb counts 1 .. 8 (BR: n1 holds the condition)
     reg  [2:0]     nm1, nam1, nbm1;                    // the counts - 1 (as encoded)
     reg            f_sa, f_sb, f_rs;
-    reg  [9:0]     base_a;                             // f_a, + idx when indexed
+    reg  [AW-1:0]     base_a;                             // f_a, + idx when indexed
     reg            c_sub, c_mul, c_shift, c_blen, c_logic, c_or;   // the operation, decoded (ALU, slots)
-    reg  [9:0]     idx;
+    reg  [AW-1:0]     idx;
 
     localparam [2:0] S_FETCH = 3'd0, S_DECODE = 3'd1, S_ISSUE = 3'd2, S_COUNT = 3'd3, S_EVENT = 3'd4, S_PRE = 3'd5;
     reg  [2:0]     state;
@@ -75,12 +79,12 @@ module post_seq #(
     // ---------------------------------------------------------------- slot generator (state of the next slot)
     reg  [3:0]        j;                               // result limb; MUL: the column
     reg  signed [5:0] oa, ob;                          // limb offsets of the reads on ports A and B
-    reg  [9:0]        aa, ab;                          // their addresses, kept beside them (no adder in
-    function [9:0] at(input [9:0] base, input signed [5:0] off);   // front of the register file)
-        at = base + {{4{off[5]}}, off};
+    reg  [AW-1:0]        aa, ab;                          // their addresses, kept beside them (no adder in
+    function [AW-1:0] at(input [AW-1:0] base, input signed [5:0] off);   // front of the register file)
+        at = base + {{(AW-6){off[5]}}, off};
     endfunction
     wire signed [5:0] oa_step = oa + $signed({{5{c_blen}}, 1'b1});  // BITLEN steps down the limbs, else up
-    wire [9:0]        aa_step = aa + {{9{c_blen}}, 1'b1};
+    wire [AW-1:0]        aa_step = aa + {{(AW-1){c_blen}}, 1'b1};
     reg  [2:0]        pairs;                           // MUL: products left in the column after this one
     reg               more;                            // pairs != 0
     reg               col;                             // MUL: the column's correction-and-write slot
@@ -102,19 +106,19 @@ module post_seq #(
     reg  [3:0]        nx_lo;                           // the next column's, a cycle after the column began
     reg  signed [4:0] nx_cnt;                          // (a column with products has a cycle before its
     reg  signed [5:0] nx_obs;                          //  last slot; the one without is the last)
-    reg  [9:0]        nx_aa, nx_ab;                    // and its first product's addresses
+    reg  [AW-1:0]        nx_aa, nx_ab;                    // and its first product's addresses
     always @(posedge clk) begin
         nx_lo  <= m_lo + {3'd0, inc_lo};
         nx_cnt <= m_cnt + $signed({4'd0, inc_hi}) - $signed({4'd0, inc_lo});
         nx_obs <= m_obs + 6'sd1 - $signed({5'd0, inc_lo});
-        nx_aa  <= base_a + {6'd0, m_lo} + {9'd0, inc_lo};
-        nx_ab  <= at(f_b, m_obs) + {9'd0, ~inc_lo};
+        nx_aa  <= base_a + {{(AW-4){1'b0}}, m_lo} + {{(AW-1){1'b0}}, inc_lo};
+        nx_ab  <= at(f_b, m_obs) + {{(AW-1){1'b0}}, ~inc_lo};
     end
     // the correction addresses of column k, base_a + k - nb and f_b + k - na, and of column k + 1 (the
     // last column's own reads), counted along the columns
-    reg  [9:0]        f_am, f_am1, cor_a, cn_a, cor_b, cn_b;
-    reg  [9:0]        f_aq, sh_a;                      // SHIFT: the first A address, base_a + q
-    wire signed [5:0] f_q = q_of($signed({{2{f_b[9]}}, f_b}) >>> 4);   // SHIFT by a constant: its limb offset
+    reg  [AW-1:0]        f_am, f_am1, cor_a, cn_a, cor_b, cn_b;
+    reg  [AW-1:0]        f_aq, sh_a;                      // SHIFT: the first A address, base_a + q
+    wire signed [5:0] f_q = q_of($signed({{(12-AW){f_b[AW-1]}}, f_b}) >>> 4);   // SHIFT by a constant: its limb offset
     // the slot issued this cycle
     wire       issuing   = (state == S_ISSUE);
     reg  [3:0] j_end;                                  // j of the last slot (MUL: of the last column)
@@ -146,11 +150,11 @@ module post_seq #(
 
     // ---------------------------------------------------------------- register file
     reg            w_we;
-    reg  [9:0]     w_addr;
+    reg  [AW-1:0]     w_addr;
     reg  [15:0]    w_data;
     wire [15:0]    rd_a, rd_b;
     wire           ext = ext_en && (state == S_EVENT);  // the engine's own pipeline is empty then
-    wire [9:0]     ra = ext ? ext_ra : aa, rb = ext ? ext_rb : ab, wa = ext ? ext_wa : w_addr;
+    wire [AW-1:0]     ra = ext ? ext_ra : aa, rb = ext ? ext_rb : ab, wa = ext ? ext_wa : w_addr;
     wire           we = ext ? ext_we : w_we;
     wire [15:0]    wd = ext ? ext_wd : w_data;
     sdp_ram #(.DEPTH(REGS_DEPTH), .DW(16), .INIT(REGS)) u_ra (
@@ -173,7 +177,7 @@ module post_seq #(
         b4 <= b3;
     end
     reg  signed [5:0] cq, cq1;                         // SHIFT: q of a count read from the register file,
-    reg  [9:0]        cq_a;                            // and a cycle later with its first A address
+    reg  [AW-1:0]        cq_a;                            // and a cycle later with its first A address
     always @(posedge clk) begin
         cq   <= q_of($signed(b3[15:4]));
         cq1  <= cq;
@@ -241,12 +245,12 @@ module post_seq #(
         u_blen  <= b_val;
         {y_v, y_wr, y_out, y_idx, y_res, y_r0, y_last, y_wj} <= {x_v && !rst, x_wr, x_out, x_idx, x_res, x_r0, x_last, x_wj};
         w_we     <= y_v && y_wr && !rst;
-        w_addr   <= f_d + {6'd0, y_wj};
+        w_addr   <= f_d + {{(AW-4){1'b0}}, y_wj};
         w_data   <= res;
         out_we   <= y_v && y_out && !rst;
-        out_addr <= f_d + {6'd0, y_wj};
+        out_addr <= f_d + {{(AW-4){1'b0}}, y_wj};
         out_data <= res;
-        if (y_v && y_idx) idx <= u_sum[9:0];
+        if (y_v && y_idx) idx <= u_sum[AW-1:0];
         // the flags a cycle later, from the registered result
         res_v    <= y_v && y_res && !rst;
         res_r0   <= y_r0;
@@ -266,7 +270,7 @@ module post_seq #(
                       (cond == 3'd3 && fl_z) || (cond == 3'd4 && !fl_z) || (cond == 3'd5 && (fl_n || fl_z)) ||
                       (cond == 3'd6 && !fl_n && !fl_z);
     assign ev_valid = (state == S_EVENT);
-    assign ev_code  = f_a[2:0];
+    assign ev_code  = f_a[3:0];
 
     task fetch(input [PCW-1:0] target);
         begin
@@ -290,20 +294,20 @@ module post_seq #(
                 S_FETCH: if (wait_n != 4'd0) wait_n <= wait_n - 4'd1;
                 else if (busy_n <= 4'd2) begin
                     op     <= rom_q[3:0];
-                    f_d    <= rom_q[13:4];
-                    f_a    <= rom_q[23:14];
-                    f_an   <= rom_q[23:14] + {7'd0, rom_q[39:37]};
-                    f_xa   <= rom_q[45];
-                    f_b    <= rom_q[33:24];
-                    n1     <= (rom_q[3:0] == O_BR) ? {1'b0, rom_q[36:34]} : {1'b0, rom_q[36:34]} + 4'd1;
-                    na1    <= {1'b0, rom_q[39:37]} + 4'd1;
-                    nm1    <= rom_q[36:34];
-                    nam1   <= rom_q[39:37];
-                    nbm1   <= rom_q[42:40];
-                    nb1    <= {1'b0, rom_q[42:40]} + 4'd1;
-                    f_sa   <= rom_q[43];
-                    f_sb   <= rom_q[44];
-                    f_rs   <= rom_q[46];
+                    f_d    <= rom_q[F_D +: AW];
+                    f_a    <= rom_q[F_A +: AW];
+                    f_an   <= rom_q[F_A +: AW] + {{(AW-3){1'b0}}, rom_q[F_NA +: 3]};
+                    f_xa   <= rom_q[F_XA];
+                    f_b    <= rom_q[F_B +: AW];
+                    n1     <= (rom_q[3:0] == O_BR) ? {1'b0, rom_q[F_N +: 3]} : {1'b0, rom_q[F_N +: 3]} + 4'd1;
+                    na1    <= {1'b0, rom_q[F_NA +: 3]} + 4'd1;
+                    nm1    <= rom_q[F_N +: 3];
+                    nam1   <= rom_q[F_NA +: 3];
+                    nbm1   <= rom_q[F_NB +: 3];
+                    nb1    <= {1'b0, rom_q[F_NB +: 3]} + 4'd1;
+                    f_sa   <= rom_q[F_SA];
+                    f_sb   <= rom_q[F_SA + 1];
+                    f_rs   <= rom_q[F_XA + 1];
                     c_sub   <= (rom_q[3:0] == O_SUB) || (rom_q[3:0] == O_CMP);
                     c_mul   <= (rom_q[3:0] == O_MUL);
                     c_shift <= (rom_q[3:0] == O_SHIFT);
@@ -316,10 +320,10 @@ module post_seq #(
                     j_end   <= (op == O_IDX) ? 4'd0 : c_shift ? n1 : c_blen ? {1'b0, nam1} : {1'b0, nm1};
                     a_first <= (c_shift || c_blen) ? f_an : f_a;
                     f_aq    <= at(f_a, f_q);
-                    f_am    <= f_a + {7'h7f, ~nbm1};
-                    f_am1   <= f_a - {7'd0, nbm1};
-                    cor_b   <= f_b + {7'h7f, ~nam1};
-                    cn_b    <= f_b - {7'd0, nam1};
+                    f_am    <= f_a + {{(AW-3){1'b1}}, ~nbm1};
+                    f_am1   <= f_a - {{(AW-3){1'b0}}, nbm1};
+                    cor_b   <= f_b + {{(AW-3){1'b1}}, ~nam1};
+                    cn_b    <= f_b - {{(AW-3){1'b0}}, nam1};
                     state   <= S_DECODE;
                 end
                 // the first slot's offsets; an instruction goes on once the last one's writes and flags
@@ -341,13 +345,13 @@ module post_seq #(
                     inc_lo <= (nb1 == 4'd1);
                     oa    <= (op == O_SHIFT || op == O_BITLEN) ? sna - 6'sd1 : 6'sd0;
                     ob    <= 6'sd0;
-                    aa    <= a_first + (f_xa ? idx : 10'd0);
+                    aa    <= a_first + (f_xa ? idx : {AW{1'b0}});
                     ab    <= f_b;
                     sr    <= f_b[3:0];
-                    base_a <= f_a + (f_xa ? idx : 10'd0);   // after the last instruction's IDX
-                    cor_a  <= f_am + (f_xa ? idx : 10'd0);
-                    sh_a   <= f_aq + (f_xa ? idx : 10'd0);
-                    cn_a   <= f_am1 + (f_xa ? idx : 10'd0);
+                    base_a <= f_a + (f_xa ? idx : {AW{1'b0}});   // after the last instruction's IDX
+                    cor_a  <= f_am + (f_xa ? idx : {AW{1'b0}});
+                    sh_a   <= f_aq + (f_xa ? idx : {AW{1'b0}});
+                    cn_a   <= f_am1 + (f_xa ? idx : {AW{1'b0}});
                     if (busy_n == 4'd0 || (busy_n == 4'd1 && op != O_BR))     // BR: the flags too
                         case (op)
                             O_BR:   fetch(take ? f_d[PCW-1:0] : pc + 1'b1);
@@ -371,7 +375,7 @@ module post_seq #(
                             pairs <= pairs - 3'd1;
                             more  <= (pairs != 3'd1);
                             {oa, aa} <= {oa_step, aa_step};
-                            {ob, ab} <= {ob - 6'sd1, ab - 10'd1};
+                            {ob, ab} <= {ob - 6'sd1, ab - {{(AW-1){1'b0}}, 1'b1}};
                         end else if (!col) begin                     // its corrections and limb k
                             col <= 1'b1;
                             oa  <= k_b;
@@ -394,8 +398,8 @@ module post_seq #(
                             ob    <= nx_cnt[4] ? k_a1 : nx_obs;
                             aa    <= nx_cnt[4] ? cn_a : nx_aa;
                             ab    <= nx_cnt[4] ? cn_b : nx_ab;
-                            {cor_a, cn_a} <= {cn_a, cn_a + 10'd1};
-                            {cor_b, cn_b} <= {cn_b, cn_b + 10'd1};
+                            {cor_a, cn_a} <= {cn_a, cn_a + {{(AW-1){1'b0}}, 1'b1}};
+                            {cor_b, cn_b} <= {cn_b, cn_b + {{(AW-1){1'b0}}, 1'b1}};
                         end
                     end else if (c_shift && pre) begin
                         pre <= 1'b0;
@@ -408,7 +412,7 @@ module post_seq #(
                     end else begin                                   // the next limb
                         j  <= j + 4'd1;
                         {oa, aa} <= {oa_step, aa_step};
-                        if (!c_shift && !c_blen) {ob, ab} <= {ob + 6'sd1, ab + 10'd1};
+                        if (!c_shift && !c_blen) {ob, ab} <= {ob + 6'sd1, ab + {{(AW-1){1'b0}}, 1'b1}};
                     end
                     if (last_slot) begin                            // fetch the next one meanwhile
                         busy_n <= DRAIN;
@@ -426,6 +430,6 @@ module post_seq #(
             endcase
         end
     end
-    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], f_a[9:3]};
+    wire unused = &{1'b0, sh2[31:16], tg5[T_CA:T_CB], tg5[T_ALO:T_TB], f_a[AW-1:4]};
 endmodule
 `default_nettype wire

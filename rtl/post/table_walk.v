@@ -23,14 +23,19 @@
 // moment at a limb offset as one operation; then the part's box and run count. The program divides
 // m20x6 and m21x6 by 6.
 //
+// A run pass (take_run, REMC builds) reads the part's next run, from where the last one stopped, into
+// run_y, run_xa, run_xb with run_more = 1, or writes run_more = 0 after the part's last run, and the
+// next one starts at its first again (so does every pass after a moments pass).
+//
 // Every addition is limb-serial, a limb a cycle: read (ports A and B), add four cycles on, write the
 // cycle after. The sums' additions follow each other directly; the DDA's, whose results the walk uses,
 // and one on the variable just written wait until the additions before them are done.
-module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd_addr, rd_data, rd_root, done,
+module table_walk (clk, rst, start, with_overlap, moments, run, n_runs, part_root, rd_addr, rd_data, rd_root, done,
                    rf_ra, rf_rb, rf_da, rf_db, rf_we, rf_wa, rf_wd);
     parameter MAX_W    = 2048;
     parameter MAX_H    = 2048;
     parameter MAX_RUNS = 4096;
+    parameter RF_AW    = 10;                       // the register file's addresses (post_seq's AW)
 `include "lirs_widths.vh"
 `include "post_ports.vh"
     localparam AW = $clog2(MAX_RUNS);              // a run's address
@@ -40,16 +45,17 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     input  wire               start;               // a pass (the engine waits for done)
     input  wire               with_overlap;
     input  wire               moments;             // a moments pass (with_overlap is then ignored)
+    input  wire               run;                 // take_run: the part's next run (0 without REMC)
     input  wire [RW-1:0]      n_runs;
     input  wire [AW-1:0]      part_root;
     output wire [RW-1:0]      rd_addr;             // line table: {y, xb, xa} two cycles after the address,
     input  wire [YW+2*XW-1:0] rd_data;             //   and the run's root beside it
     input  wire [AW-1:0]      rd_root;
     output reg                done;                // the pass is complete (and after a reset)
-    output reg  [9:0]         rf_ra, rf_rb;        // register file: data two cycles after the address
+    output reg  [RF_AW-1:0]         rf_ra, rf_rb;        // register file: data two cycles after the address
     input  wire [15:0]        rf_da, rf_db;
     output reg                rf_we;
-    output reg  [9:0]         rf_wa;               // (address and data zero while no limb is out)
+    output reg  [RF_AW-1:0]         rf_wa;               // (address and data zero while no limb is out)
     output reg  [15:0]        rf_wd;
 
     lirs_check_params #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS)) u_check ();
@@ -68,30 +74,30 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
     localparam [2:0] QL = V_WALK_Q_LIMBS, RL = V_WALK_R_LIMBS, DL = V_WALK_D_LIMBS, CL = V_WALK_RC_LIMBS,
                      QCL = V_WALK_QC_LIMBS, NPL = V_NP_LIMBS, XP2L = V_XP2_LIMBS, YPL = V_YP_LIMBS,
                      NZL = V_NZ_LIMBS, XZL = V_XZ_LIMBS, YZL = V_YZ_LIMBS, OVL = V_OVERLAP_LIMBS;
-    reg  [9:0]  u_x, u_y;                          // the operation being issued
+    reg  [RF_AW-1:0]  u_x, u_y;                          // the operation being issued
     reg  [2:0]  u_n, u_ny, u_i;
     reg  [31:0] u_k, u_kh;                         // K, and its limbs 2 and 3 (OP_GEN only)
-    reg  [9:0]  g_x;                               // OP_GEN: K (or -K) to g_n limbs at g_x
+    reg  [RF_AW-1:0]  g_x;                               // OP_GEN: K (or -K) to g_n limbs at g_x
     reg  [2:0]  g_n;
     reg  [63:0] g_k;
-    reg         g_sub;
-    reg         u_reg, u_sub, u_c0, u_ysg, u_wr, u_busy;
+    reg         g_sub, g_set;                      // OP_GEN: subtract; X = K (X's limbs read as 0)
+    reg         u_reg, u_sub, u_set, u_c0, u_ysg, u_wr, u_busy;
     always @(posedge clk) begin                    // the addresses registered: the data comes three cycles
-        rf_ra <= u_x + {7'd0, u_i};                //   after the limb's issue
-        rf_rb <= u_y + {7'd0, u_i};
+        rf_ra <= u_x + {{(RF_AW-3){1'b0}}, u_i};                //   after the limb's issue
+        rf_rb <= u_y + {{(RF_AW-3){1'b0}}, u_i};
     end
     // a limb four cycles on (the register file's data registered once more, near the adder): valid,
     // first, last, its index, B beyond its limbs, B's top limb, K's limb
     reg  [3:0]  l_v, l_first, l_last, l_bx, l_bt, l_wr;
     reg  [2:0]  l_i [0:3];
     reg  [15:0] l_k [0:3];
-    reg  [9:0]  l_wa [0:3];
-    reg  [3:0]  l_reg, l_sub, l_c0, l_ysg;
+    reg  [RF_AW-1:0]  l_wa [0:3];
+    reg  [3:0]  l_reg, l_sub, l_set, l_c0, l_ysg;
     reg  [15:0] da, db;
     reg         carry, sign_b;
     always @(posedge clk) {da, db} <= {rf_da, rf_db};
     wire [15:0] opb = l_reg[3] ? (l_bx[3] ? {16{l_ysg[3] & sign_b}} : db) : l_k[3];
-    wire [16:0] sum = {1'b0, da} + {1'b0, l_sub[3] ? ~opb : opb} + {16'd0, l_first[3] ? l_c0[3] : carry};
+    wire [16:0] sum = {1'b0, l_set[3] ? 16'd0 : da} + {1'b0, l_sub[3] ? ~opb : opb} + {16'd0, l_first[3] ? l_c0[3] : carry};
     reg  [15:0] res [0:3];                         // the limbs of the last operation's result
     reg         fin2;                              // fin a cycle on: res_q below is the result's
     reg         res_z, res_c, fin;                 // all zero, carry out of the top limb, just finished
@@ -114,25 +120,25 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             if (o_go) begin
                 u_i    <= 3'd0;
                 u_busy <= 1'b1;
-                {u_reg, u_sub, u_c0, u_ysg, u_wr, u_y, u_ny, u_k, u_kh} <= {4'b0000, 1'b1, 10'd0, 3'd1, 64'd0};
+                {u_reg, u_sub, u_set, u_c0, u_ysg, u_wr, u_y, u_ny, u_k, u_kh} <= {5'b00000, 1'b1, {RF_AW{1'b0}}, 3'd1, 64'd0};
                 case (o_id)
-                    OP_LOAD_Q:   {u_x, u_n, u_wr} <= {V_WALK_Q[9:0], QL, 1'b0};
-                    OP_LOAD_R:   {u_x, u_n, u_wr} <= {V_WALK_R[9:0], RL, 1'b0};
-                    OP_LOAD_CX2: {u_x, u_n, u_wr} <= {V_WALK_CX2[9:0], 3'd1, 1'b0};
-                    OP_LOAD_CY2: {u_x, u_n, u_wr} <= {V_WALK_CY2[9:0], 3'd1, 1'b0};
+                    OP_LOAD_Q:   {u_x, u_n, u_wr} <= {V_WALK_Q[RF_AW-1:0], QL, 1'b0};
+                    OP_LOAD_R:   {u_x, u_n, u_wr} <= {V_WALK_R[RF_AW-1:0], RL, 1'b0};
+                    OP_LOAD_CX2: {u_x, u_n, u_wr} <= {V_WALK_CX2[RF_AW-1:0], 3'd1, 1'b0};
+                    OP_LOAD_CY2: {u_x, u_n, u_wr} <= {V_WALK_CY2[RF_AW-1:0], 3'd1, 1'b0};
                     OP_R_RC:     {u_x, u_n, u_reg, u_y, u_ny, u_sub, u_c0} <=
-                                 {V_WALK_R[9:0], RL, 1'b1, V_WALK_RC[9:0], CL, 1'b1, 1'b1};
-                    OP_R_D:      {u_x, u_n, u_reg, u_y, u_ny} <= {V_WALK_R[9:0], RL, 1'b1, V_WALK_D[9:0], DL};
+                                 {V_WALK_R[RF_AW-1:0], RL, 1'b1, V_WALK_RC[RF_AW-1:0], CL, 1'b1, 1'b1};
+                    OP_R_D:      {u_x, u_n, u_reg, u_y, u_ny} <= {V_WALK_R[RF_AW-1:0], RL, 1'b1, V_WALK_D[RF_AW-1:0], DL};
                     OP_Q_QC:     {u_x, u_n, u_reg, u_y, u_ny, u_ysg, u_sub, u_c0} <=
-                                 {V_WALK_Q[9:0], QL, 1'b1, V_WALK_QC[9:0], QCL, 1'b1, 1'b1, !borrow};
-                    OP_NP:       {u_x, u_n, u_k} <= {V_NP[9:0], NPL, {{(31 - XW){1'b0}}, m_n}};
-                    OP_XP2:      {u_x, u_n, u_k} <= {V_XP2[9:0], XP2L, px};
-                    OP_YP:       {u_x, u_n, u_k} <= {V_YP[9:0], YPL, py};
-                    OP_NZ:       {u_x, u_n, u_k} <= {V_NZ[9:0], NZL, 32'd1};
-                    OP_XZ:       {u_x, u_n, u_k} <= {V_XZ[9:0], XZL, {{(32 - CW){1'b0}}, qcl}};
-                    OP_YZ:       {u_x, u_n, u_k} <= {V_YZ[9:0], YZL, {{(32 - YW){1'b0}}, ay}};
-                    OP_GEN:      {u_x, u_n, u_kh, u_k, u_sub, u_c0} <= {g_x, g_n, g_k, g_sub, g_sub};
-                    default:     {u_x, u_n, u_k} <= {V_OVERLAP[9:0], OVL, {{(31 - CW){1'b0}}, c_len}};
+                                 {V_WALK_Q[RF_AW-1:0], QL, 1'b1, V_WALK_QC[RF_AW-1:0], QCL, 1'b1, 1'b1, !borrow};
+                    OP_NP:       {u_x, u_n, u_k} <= {V_NP[RF_AW-1:0], NPL, {{(31 - XW){1'b0}}, m_n}};
+                    OP_XP2:      {u_x, u_n, u_k} <= {V_XP2[RF_AW-1:0], XP2L, px};
+                    OP_YP:       {u_x, u_n, u_k} <= {V_YP[RF_AW-1:0], YPL, py};
+                    OP_NZ:       {u_x, u_n, u_k} <= {V_NZ[RF_AW-1:0], NZL, 32'd1};
+                    OP_XZ:       {u_x, u_n, u_k} <= {V_XZ[RF_AW-1:0], XZL, {{(32 - CW){1'b0}}, qcl}};
+                    OP_YZ:       {u_x, u_n, u_k} <= {V_YZ[RF_AW-1:0], YZL, {{(32 - YW){1'b0}}, ay}};
+                    OP_GEN:      {u_x, u_n, u_kh, u_k, u_sub, u_c0, u_set} <= {g_x, g_n, g_k, g_sub, g_sub, g_set};
+                    default:     {u_x, u_n, u_k} <= {V_OVERLAP[RF_AW-1:0], OVL, {{(31 - CW){1'b0}}, c_len}};
                 endcase
             end else if (u_busy) begin
                 u_i    <= u_i + 3'd1;
@@ -146,6 +152,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             l_wr    <= {l_wr[2:0], u_wr};
             l_reg   <= {l_reg[2:0], u_reg};
             l_sub   <= {l_sub[2:0], u_sub};
+            l_set   <= {l_set[2:0], u_set};
             l_c0    <= {l_c0[2:0], u_c0};
             l_ysg   <= {l_ysg[2:0], u_ysg};
             if (l_v[3]) begin
@@ -175,17 +182,17 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
         l_k[1]  <= l_k[0];
         l_k[2]  <= l_k[1];
         l_k[3]  <= l_k[2];
-        l_wa[0] <= u_x + {7'd0, u_i};
+        l_wa[0] <= u_x + {{(RF_AW-3){1'b0}}, u_i};
         l_wa[1] <= l_wa[0];
         l_wa[2] <= l_wa[1];
         l_wa[3] <= l_wa[2];
-        rf_wa   <= l_v[3] ? l_wa[3] : 10'd0;           // zero between limbs: post_frame ORs the ports
+        rf_wa   <= l_v[3] ? l_wa[3] : {RF_AW{1'b0}};           // zero between limbs: post_frame ORs the ports
         rf_wd   <= l_v[3] ? sum[15:0] : 16'd0;
     end
 
     // ---------------------------------------------------------------- the pass
     localparam [3:0] W_IDLE = 4'd0, W_INIT = 4'd1, W_AREAD = 4'd2, W_DDA = 4'd3, W_SPLIT = 4'd4, W_ACC = 4'd5,
-                     W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8, W_MOM = 4'd9, W_BOX = 4'd10;
+                     W_BREAD = 4'd6, W_MERGE = 4'd7, W_FINISH = 4'd8, W_MOM = 4'd9, W_BOX = 4'd10, W_RUN = 4'd11;
     reg  [3:0]  st;
     reg  [2:0]  step;                              // the operation within a state
     reg         ov;
@@ -201,6 +208,9 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
         end
     endgenerate
     reg  [RW-1:0] p_end;                           // one past the part's last run (its moments pass)
+    reg           ru, r_more;                      // a run pass; it found a run
+    reg  [RW-1:0] rp;                              // the next run pass's first address, when rp_on
+    reg           rp_on;
     reg  [RW-1:0] a_lim;                           // where side A ends: n_runs, or p_end after that pass
     reg         b_left;                            // pb beyond the part's first run (registered)
     always @(posedge clk) b_left <= (pb != {1'b0, first});
@@ -400,21 +410,21 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
         endcase
     end
     // a moment's address and limbs
-    function [12:0] moment(input [3:0] v);
+    function [RF_AW+2:0] moment(input [3:0] v);
         case (v)
-            V_n:     moment = {V_N[9:0], V_N_LIMBS[2:0]};
-            V_m10:   moment = {V_M10[9:0], V_M10_LIMBS[2:0]};
-            V_m01:   moment = {V_M01[9:0], V_M01_LIMBS[2:0]};
-            V_m20:   moment = {V_M20X6[9:0], V_M20X6_LIMBS[2:0]};
-            V_m11:   moment = {V_M11[9:0], V_M11_LIMBS[2:0]};
-            V_m02:   moment = {V_M02[9:0], V_M02_LIMBS[2:0]};
-            V_m30:   moment = {V_M30[9:0], V_M30_LIMBS[2:0]};
-            V_m21:   moment = {V_M21X6[9:0], V_M21X6_LIMBS[2:0]};
-            V_m12:   moment = {V_M12[9:0], V_M12_LIMBS[2:0]};
-            default: moment = {V_M03[9:0], V_M03_LIMBS[2:0]};
+            V_n:     moment = {V_N[RF_AW-1:0], V_N_LIMBS[2:0]};
+            V_m10:   moment = {V_M10[RF_AW-1:0], V_M10_LIMBS[2:0]};
+            V_m01:   moment = {V_M01[RF_AW-1:0], V_M01_LIMBS[2:0]};
+            V_m20:   moment = {V_M20X6[RF_AW-1:0], V_M20X6_LIMBS[2:0]};
+            V_m11:   moment = {V_M11[RF_AW-1:0], V_M11_LIMBS[2:0]};
+            V_m02:   moment = {V_M02[RF_AW-1:0], V_M02_LIMBS[2:0]};
+            V_m30:   moment = {V_M30[RF_AW-1:0], V_M30_LIMBS[2:0]};
+            V_m21:   moment = {V_M21X6[RF_AW-1:0], V_M21X6_LIMBS[2:0]};
+            V_m12:   moment = {V_M12[RF_AW-1:0], V_M12_LIMBS[2:0]};
+            default: moment = {V_M03[RF_AW-1:0], V_M03_LIMBS[2:0]};
         endcase
     endfunction
-    wire [12:0] c_mom = moment(c_dst);
+    wire [RF_AW+2:0] c_mom = moment(c_dst);
     wire [31:0] c_reg = (c_dst == V_n) ? {{(31 - XW){1'b0}}, mn} : (c_dst == V_m10) ? s1w : ynw;
 
     // the operation a state issues (o_id follows the state every cycle; o_go says when)
@@ -424,7 +434,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                              (step_ == 3'd2) ? OP_LOAD_CX2 : OP_LOAD_CY2;
             W_DDA:   op_of = (step_ == 3'd0) ? OP_R_RC : (step_ == 3'd2) ? OP_R_D : OP_Q_QC;
             W_ACC:   op_of = OP_NP + {1'b0, step_};
-            W_MOM, W_BOX: op_of = OP_GEN;
+            W_MOM, W_BOX, W_RUN: op_of = OP_GEN;
             default: op_of = OP_OVERLAP;
         endcase
     endfunction
@@ -450,8 +460,9 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
         o_id <= op_of(st, step);
         s_v  <= {s_v[1:0], scan};
         if (rst) begin
-            st   <= W_IDLE;
-            done <= 1'b1;
+            st    <= W_IDLE;
+            done  <= 1'b1;
+            rp_on <= 1'b0;
         end else case (st)
             W_IDLE: if (start) begin
                 done   <= 1'b0;
@@ -465,9 +476,14 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 d_init <= 1'b0;
                 step   <= 3'd0;
                 mo     <= moments;
+                ru     <= run && !moments;
+                g_set  <= run && !moments;           // a run pass writes its variables, the others add
                 b_runs <= {RW{1'b0}};
-                if (moments) read_run(first);
-                st     <= moments ? W_AREAD : W_INIT;
+                if (moments) begin
+                    read_run(first);
+                    rp_on <= 1'b0;
+                end else if (run) read_run(rp_on ? rp : first);
+                st     <= (moments || run) ? W_AREAD : W_INIT;
             end
             // the DDA's q and r of the first row, and the mirror centre: loads, one after the other
             W_INIT: if (can_issue) begin
@@ -494,8 +510,10 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 endcase
             end
             W_AREAD: if (s_v[2] && s_e[2]) begin
-                step <= 3'd0;
-                st   <= mo ? W_BOX : W_FINISH;
+                step   <= 3'd0;
+                st     <= mo ? W_BOX : ru ? W_RUN : W_FINISH;
+                r_more <= 1'b0;
+                if (ru) rp_on <= 1'b0;
             end else if (!s_v[2] || other) begin
                 sa <= sa + 1'b1;
             end else begin
@@ -503,7 +521,12 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                 pa   <= s_a2 + 1'b1;
                 if (mo) p_end <= s_a2 + 1'b1;
                 step <= 3'd0;
-                st   <= mo ? W_MOM : W_DDA;
+                st   <= mo ? W_MOM : ru ? W_RUN : W_DDA;
+                r_more <= 1'b1;
+                if (ru) begin
+                    rp    <= s_a2 + 1'b1;
+                    rp_on <= 1'b1;
+                end
                 // the moments pass: the run's values and the box
                 mn  <= {1'b0, rd_q[XW +: XW]} - {1'b0, rd_q[0 +: XW]} + 1'b1;
                 mu  <= {1'b0, rd_q[XW +: XW]} + {1'b0, rd_q[0 +: XW]};
@@ -551,7 +574,7 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
                     mph    <= 3'd4;
                 end
                 default: begin
-                    g_x   <= c_mom[12:3] + {8'd0, c_off};
+                    g_x   <= c_mom[RF_AW+2:3] + {{(RF_AW-2){1'b0}}, c_off};
                     g_n   <= c_mom[2:0] - {1'b0, c_off};
                     g_k   <= c_x2 ? {31'd0, p_hold, 1'b0} : {32'd0, p_hold};
                     g_sub <= c_sub;
@@ -567,16 +590,31 @@ module table_walk (clk, rst, start, with_overlap, moments, n_runs, part_root, rd
             W_BOX: begin
                 g_sub <= 1'b0;
                 case (step)
-                    3'd0: {g_x, g_n, g_k} <= {V_XMIN[9:0], V_XMIN_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_min}};
-                    3'd1: {g_x, g_n, g_k} <= {V_XMAX[9:0], V_XMAX_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_max}};
-                    3'd2: {g_x, g_n, g_k} <= {V_YMIN[9:0], V_YMIN_LIMBS[2:0], {{(64 - YW){1'b0}}, by_min}};
-                    3'd3: {g_x, g_n, g_k} <= {V_YMAX[9:0], V_YMAX_LIMBS[2:0], {{(64 - YW){1'b0}}, by_max}};
-                    default: {g_x, g_n, g_k} <= {V_N_RUNS[9:0], V_N_RUNS_LIMBS[2:0], {{(64 - RW){1'b0}}, b_runs}};
+                    3'd0: {g_x, g_n, g_k} <= {V_XMIN[RF_AW-1:0], V_XMIN_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_min}};
+                    3'd1: {g_x, g_n, g_k} <= {V_XMAX[RF_AW-1:0], V_XMAX_LIMBS[2:0], {{(64 - XW){1'b0}}, bx_max}};
+                    3'd2: {g_x, g_n, g_k} <= {V_YMIN[RF_AW-1:0], V_YMIN_LIMBS[2:0], {{(64 - YW){1'b0}}, by_min}};
+                    3'd3: {g_x, g_n, g_k} <= {V_YMAX[RF_AW-1:0], V_YMAX_LIMBS[2:0], {{(64 - YW){1'b0}}, by_max}};
+                    default: {g_x, g_n, g_k} <= {V_N_RUNS[RF_AW-1:0], V_N_RUNS_LIMBS[2:0], {{(64 - RW){1'b0}}, b_runs}};
                 endcase
                 if (can_issue) begin
                     step <= step + 3'd1;
                     o_go <= step != 3'd5;   // OP_GEN
                     if (step == 3'd5) st <= W_FINISH;
+                end
+            end
+            // take_run: run_more, then the run (when there is one), one operation each
+            W_RUN: begin
+                g_sub <= 1'b0;
+                case (step)
+                    3'd0: {g_x, g_n, g_k} <= {V_RUN_MORE[RF_AW-1:0], V_RUN_MORE_LIMBS[2:0], 63'd0, r_more};
+                    3'd1: {g_x, g_n, g_k} <= {V_RUN_Y[RF_AW-1:0], V_RUN_Y_LIMBS[2:0], {{(64 - YW){1'b0}}, ay}};
+                    3'd2: {g_x, g_n, g_k} <= {V_RUN_XA[RF_AW-1:0], V_RUN_XA_LIMBS[2:0], {{(64 - XW){1'b0}}, axa}};
+                    default: {g_x, g_n, g_k} <= {V_RUN_XB[RF_AW-1:0], V_RUN_XB_LIMBS[2:0], {{(64 - XW){1'b0}}, axb}};
+                endcase
+                if (can_issue) begin
+                    step <= step + 3'd1;
+                    o_go <= step != 3'd4 && (r_more || step == 3'd0);   // OP_GEN
+                    if (step == 3'd4) st <= W_FINISH;
                 end
             end
             // a row on: r -= rc; if that borrowed: r += D (on r: after its write); q -= qc + borrow

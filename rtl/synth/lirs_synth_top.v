@@ -8,7 +8,8 @@ module lirs_synth_top #(
     parameter MAX_H     = 2048,
     parameter MAX_RUNS  = 4096,
     parameter N_LINES   = 2,
-    parameter MAX_PARTS = 16
+    parameter MAX_PARTS = 16,
+    parameter REMC      = 0
 ) (
     input  wire clk,
     input  wire din,
@@ -28,7 +29,8 @@ module lirs_synth_top #(
         dout <= ^fold;
     end
 
-    lirs_core #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) core (
+    lirs_core #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS),
+                .REMC(REMC)) core (
         .clk(clk), .rst(sin[0]),
         .s_axis_video_tdata(sin[8:1]), .s_axis_video_tvalid(sin[9]), .s_axis_video_tready(o[0]),
         .s_axis_video_tuser(sin[10]), .s_axis_video_tlast(sin[11]),

@@ -48,7 +48,7 @@ def add_engine_args(p):
     g.add_argument("--mode", choices=MODES, default="binary")
     g.add_argument("--engine", choices=ENGINES, default="float")
     g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON): float engine, or the fixed "
-                   "model of a core built with REMC")
+                   "model or the HLS core, built with REMC")
     g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
     g.add_argument("--roi", action="store_true",
                    help="core engines: send each part's region as a frame of its own (images larger than the "

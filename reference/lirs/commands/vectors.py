@@ -10,8 +10,9 @@ from ..scene import SEED
 def register(sub):
     p = sub.add_parser("vectors", help="write golden vector files (input beats, registers, expected records)")
     p.add_argument("outdir", help="folder for NAME.vec / NAME.beats pairs")
-    p.add_argument("--suite", choices=("quick", "full"), default="quick",
-                   help="quick: a few frames per case (make test); full: the long suite")
+    p.add_argument("--suite", choices=("quick", "full", "remc"), default="quick",
+                   help="quick: a few frames per case (make test); full: the long suite; remc: the REMC suite, "
+                        "for a core built with REMC = 1")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--only", help="write only the cases whose name contains this text")
     p.set_defaults(func=run)
@@ -19,7 +20,7 @@ def register(sub):
 
 def run(args):
     SEED.check("seed", args.seed)
-    params = Params()
+    params = Params(REMC=int(args.suite == "remc"))
     total = 0
     for name, events in suite(args.suite, args.seed, params).items():
         if args.only and args.only not in name:

@@ -67,10 +67,10 @@ def header(spec, lang):
     lines += [f"{d}define LIRS_FLAG_{f['name'].upper()} {f['bit']}  {comment} {f['doc']}" for f in spec["flag"]]
     lines.append("")
     for r in spec["reg"]:
-        if "option" in r:            # rtl/ and hls/ build their cores without the optional parts
-            continue
         n = r["name"]
-        lines.append(f"{d}define LIRS_REG_{n} {offset(r['offset'])}  {comment} {r['access']}: {r['doc']}")
+        # a register of an optional part exists only in cores built with that option (e.g. REMC = 1)
+        access = f"{r['access']}, {r['option'].upper()} builds only" if "option" in r else r["access"]
+        lines.append(f"{d}define LIRS_REG_{n} {offset(r['offset'])}  {comment} {access}: {r['doc']}")
         lines.append(f"{d}define LIRS_REG_{n}_RESET {reset(r['reset'])}")
         lines.append(f"{d}define LIRS_REG_{n}_WIDTH {r['width']}")
     lines.append("")

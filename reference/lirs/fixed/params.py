@@ -70,7 +70,7 @@ class Params:
     MAX_RUNS: int = 4096
     N_LINES: int = 2
     MAX_PARTS: int = 16
-    REMC: int = 0               # 1: the REMC correction (SPEC 4.10); the cores of rtl/ and hls/ have 0
+    REMC: int = 0               # 1: the REMC correction (SPEC 4.10); hls/: LIRS_REMC, rtl/: parameter REMC
 
     def __post_init__(self):
         # The same checks run at elaboration in rtl/ and as static_asserts in hls/.

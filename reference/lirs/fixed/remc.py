@@ -39,12 +39,19 @@ N_BITS = 24            # the line normal pulled back through L
 W_MIN = 1 << (PERSP_FRAC - 2)      # w(p) >= 1/4
 G_MAX = 1 << (G_FRAC - 3)          # |g^_1| + |g^_2| <= 1/8: |e| <= 1/8 over the part
 ORDER = 4              # the part's raw moments the series needs
+# what the post-frame program (rtl/post/post_frame.lst) takes from here
+CONSTANTS = ("LIN_FRAC", "OFF_FRAC", "PERSP_FRAC", "MOM_FRAC", "G_FRAC", "K_BITS", "L_BITS", "N_BITS", "W_MIN",
+             "G_MAX")
 
 
 def widths(p):
     """SPEC 4.10's widths (signed): the moments about p, their scaled form, g^, the weights, the line."""
     xy = max(p.XW, p.YW)
-    return {"MU_W": p.NW + ORDER * xy + 1,           # |mu_pq| < N 2^(p XW + q YW)
+    w0 = max(PERSP_FRAC + 1, 33 + xy)                # w(p) 2^40 < 2^40 + 2 * 2^31 2^xy (unsigned)
+    nu = max(32 + xy, LIN_FRAC + 19) + 2             # |A x + a_3| 2^28 < 2 * 2^31 2^xy + 2^47
+    return {"W0_W": w0, "NU_W": nu,
+            "LT_W": max(31 + w0, nu + 30) + 2,       # |a11 W0 - NU a31| < 2^31 2^W0_W + 2^(NU_W - 1) 2^31
+            "MU_W": p.NW + ORDER * xy + 1,           # |mu_pq| < N 2^(p XW + q YW)
             "MUS_W": p.NW + MOM_FRAC + 1,            # |mu^_pq| <= N 2^MOM_FRAC (|x| < 2^s)
             "G_W": G_FRAC - 1,                       # |g^| <= 2^(G_FRAC - 3)
             "WT_W": p.NW + MOM_FRAC + 2,             # |W| < |mu^| (1 + 5/8 + 15/64) + 3

@@ -5,8 +5,8 @@ A case is two files in one folder:
 
 NAME.beats   binary, 2 bytes per beat: tdata, then flags (bit 0 tuser, bit 1 tlast).
 NAME.vec     text, one directive per line, fields separated by single spaces, '#' starts a comment:
-    lirs-vectors 2
-    params MAX_W MAX_H MAX_RUNS N_LINES MAX_PARTS
+    lirs-vectors 3
+    params MAX_W MAX_H MAX_RUNS N_LINES MAX_PARTS REMC
     beats FILE COUNT
     write BEAT REG VALUE        register write before beat BEAT (REG by name as in layout.toml, VALUE decimal)
     reset BEAT                  synchronous reset before beat BEAT
@@ -23,6 +23,8 @@ NAME.vec     text, one directive per line, fields separated by single spaces, '#
         splitrow N Y NP XP YP NQ XQ YQ      (lines with runs)
         overlap V
         direction dx dy z angle
+        (a part corrected by REMC, SPEC 4.10, has no split and splitrow lines; its direction line is
+        remc_direction's)
 Directives after `beats` appear in stream order: all writes/resets for beat B come before B's records.
 """
 
@@ -36,7 +38,7 @@ from ..errors import LirsError
 from .core import Core
 from .params import Params
 
-MAGIC = "lirs-vectors 2"
+MAGIC = "lirs-vectors 3"             # 3: REMC in the params line
 
 
 def beats_bytes(data, user, last):
@@ -66,7 +68,7 @@ def _inter_lines(i, inter):
         add("axis", ax["shift"], ax["a"], ax["b"], ax["t"], ax["z2"], ax["mag"], ax["axis"], ax["isotropic"])
         for n, ln in enumerate(inter["lines"], 1):
             add("line", n, ln["phi"], ln["C"], ln["S"], ln["D"])
-    for n, sp in enumerate(inter.get("splits", []), 1):
+    for n, sp in enumerate(inter.get("splits", []) if "split_rows" in inter else [], 1):   # REMC: none
         add("split", n, *sp.values())
         rows = inter["split_rows"][n - 1]
         for y in np.unique(inter["table"][0]):
@@ -109,8 +111,8 @@ def write_case(folder, name, events, params=None, expect=True):
                 lines += _inter_lines(i, r.inter)
             beat += len(data)
     (folder / f"{name}.beats").write_bytes(b"".join(chunks))
-    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES} {params.MAX_PARTS}",
-            f"beats {name}.beats {beat}"]
+    head = [MAGIC, f"params {params.MAX_W} {params.MAX_H} {params.MAX_RUNS} {params.N_LINES} {params.MAX_PARTS} "
+            f"{params.REMC}", f"beats {name}.beats {beat}"]
     (folder / f"{name}.vec").write_text("\n".join(head + lines) + "\n")
     return results if expect else None
 
@@ -131,7 +133,9 @@ def read_case(path):
             if not f or f[0].startswith("#") or f[0] == "inter":
                 continue
             if f[0] == "params":
-                params = Params(*map(int, f[1:6]))
+                if len(f) != 7:
+                    raise LirsError(f"{path}: the params line needs MAX_W MAX_H MAX_RUNS N_LINES MAX_PARTS REMC")
+                params = Params(*map(int, f[1:7]))
             elif f[0] == "beats":
                 raw = np.frombuffer((path.parent / f[1]).read_bytes(), dtype=np.uint8).reshape(-1, 2)
                 if len(raw) != int(f[2]):

@@ -26,9 +26,12 @@ from dataclasses import dataclass, field
 
 from . import isa, ports
 from ..fixed.layout import FLAGS
+from ..fixed import remc
 from ..fixed.params import ATAN_Z, CONSTANTS, CORDIC_KQ, LARGEST, Params
 
 BUILTIN_TABLES = {"ATAN_Z": ATAN_Z}
+# the core's build options (lirs.fixed.params.Params) a listing may test in `if` at compile time
+OPTIONS = {"REMC": 0}
 
 
 class CompileError(Exception):
@@ -99,15 +102,18 @@ class Program:
     symbols: dict                # "routine.var" / "var" -> Loc (for the machine's width checks)
     labels: dict
     constants: frozenset         # addresses of constants and tables (never written)
+    addr_w: int = isa.ADDR_W     # bits of an address (isa.fields)
 
 
 class Compiler:
-    def __init__(self, source, filename="<listing>", consts=(), tables=()):
+    def __init__(self, source, filename="<listing>", consts=(), tables=(), options=None):
         self.filename = filename
         self.tree = ast.parse(source, filename)
         p = Params(**LARGEST)
         self.env = {**CONSTANTS, **p.widths(), "CORDIC_KQ": CORDIC_KQ,
-                    **{f"F_{n.upper()}": 1 << b for n, b in FLAGS.items()}}
+                    **{f"F_{n.upper()}": 1 << b for n, b in FLAGS.items()}, **dict(OPTIONS, **(options or {})),
+                    **remc.widths(p), **{k: getattr(remc, k) for k in remc.CONSTANTS}}
+        self.addr_w = isa.REMC_ADDR_W if self.env["REMC"] else isa.ADDR_W
         self.top = 0                          # register-file allocation pointer
         self.regs_init = []
         self.consts = {}                      # (value) -> Loc
@@ -120,11 +126,9 @@ class Compiler:
         self.routine = None
         self.loops = []                       # break labels
         self.temp_top = self.temp_max = 0
+        self.node = None
         self.temp_base = 0
-        for v in consts:                      # constants and tables first: routines' temps come after them
-            self.const(v)
-        for t in tables:
-            self.table(t)
+        self.first = (consts, tables)         # after the globals, before the routines' variables and temps
 
     # ------------------------------------------------------------------ helpers
     def error(self, node, msg):
@@ -133,7 +137,7 @@ class Compiler:
     def alloc(self, limbs, init=None):
         addr = self.top
         self.top += limbs
-        if self.top > 1 << isa.ADDR_W:
+        if self.top > 1 << self.addr_w:
             raise CompileError("register file full")
         vals = init or [0] * limbs
         self.regs_init += vals
@@ -174,7 +178,7 @@ class Compiler:
 
     def temp(self, ty):
         if ty.limbs > isa.MAX_LIMBS:
-            raise CompileError(f"intermediate of {ty.bits} bits exceeds {isa.MAX_LIMBS} limbs")
+            self.error(self.node, f"intermediate of {ty.bits} bits exceeds {isa.MAX_LIMBS} limbs")
         loc = Loc(self.temp_base + self.temp_top, ty, ty.limbs)
         self.temp_top += ty.limbs
         self.temp_max = max(self.temp_max, self.temp_top)
@@ -186,6 +190,21 @@ class Compiler:
             return self.const_eval(node)
         except (KeyError, TypeError, CompileError):
             return None
+
+    def static(self, node):
+        """The truth of a condition the build decides (True, False), or None: `REMC and x` is False
+        without REMC whatever x is."""
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Not):
+            v = self.static(node.operand)
+            return None if v is None else not v
+        if isinstance(node, ast.BoolOp):
+            vals = [self.static(v) for v in node.values]
+            stop = not isinstance(node.op, ast.And)          # and: one False decides; or: one True
+            if stop in vals:
+                return stop
+            return (not stop) if all(v is not None for v in vals) else None
+        c = self.cexpr(node)
+        return None if c is None else bool(c)
 
     def const_eval(self, node):
         if isinstance(node, ast.Constant) and isinstance(node.value, int) and not isinstance(node.value, bool):
@@ -442,6 +461,15 @@ class Compiler:
             return self.cond(node.operand, target, not when)
         if isinstance(node, ast.BoolOp):
             is_and = isinstance(node.op, ast.And)
+            known = [self.static(v) for v in node.values]
+            if any(k is not None for k in known):            # operands the build decides drop out
+                if self.static(node) is not None:
+                    if self.static(node) == when:
+                        self.emit("BR", node, d=target, n=isa.COND["always"])
+                    return
+                node = ast.BoolOp(node.op, [v for v, k in zip(node.values, known) if k is None])
+                if len(node.values) == 1:
+                    return self.cond(node.values[0], target, when)
             if is_and != when:            # and-false / or-true: any operand decides
                 for v in node.values:
                     self.cond(v, target, when)
@@ -494,6 +522,7 @@ class Compiler:
 
     def stmt(self, node):
         self.temp_top = 0
+        self.node = node                      # for the errors of its expressions
         if isinstance(node, ast.AnnAssign):
             if not isinstance(node.target, ast.Name):
                 self.error(node, "declare a variable")
@@ -519,6 +548,8 @@ class Compiler:
                 self.call(node.value)
             else:
                 self.error(node, f"unknown statement call {name}")
+        elif isinstance(node, ast.If) and self.static(node.test) is not None:
+            self.block(node.body if self.static(node.test) else node.orelse)    # a build option
         elif isinstance(node, ast.If):
             orelse, done = self.label("else"), self.label("endif")
             self.cond(node.test, orelse, False)
@@ -595,18 +626,29 @@ class Compiler:
             self.stmt(s)
 
     # ------------------------------------------------------------------ routines
+    def live(self, node):
+        """ast.walk without the branches of `if` the build does not take."""
+        todo = [node]
+        while todo:                           # breadth first, as ast.walk
+            n = todo.pop(0)
+            yield n
+            if isinstance(n, ast.If) and self.static(n.test) is not None:
+                todo += n.body if self.static(n.test) else n.orelse
+            else:
+                todo += ast.iter_child_nodes(n)
+
     def collect(self, r):
         """Parameters, declared locals, loop variables and result slots of a routine."""
         self.routine = r
         for a in r.node.args.args:
             r.params.append(self.declare_local(a.arg, self.type_annotation(a.annotation), a))
         returns = []
-        for n in ast.walk(r.node):
+        for n in self.live(r.node):
             if isinstance(n, ast.AnnAssign) and isinstance(n.target, ast.Name):
                 self.declare_local(n.target.id, self.type_annotation(n.annotation), n)
             elif isinstance(n, ast.Return) and n.value is not None:
                 returns.append(n.value.elts if isinstance(n.value, ast.Tuple) else [n.value])
-        for n in ast.walk(r.node):
+        for n in self.live(r.node):
             if isinstance(n, ast.For) and isinstance(n.target, ast.Name) and n.target.id not in r.vars:
                 args = n.iter.args
                 lo, hi = (args[0], args[1]) if len(args) == 2 else (ast.Constant(0), args[0])
@@ -631,9 +673,19 @@ class Compiler:
             r.results.append(loc)
             self.symbols[loc.name] = loc
 
+    def module_body(self, body):
+        """The module's statements, with the branches of `if OPTION:` the build does not take left out."""
+        for node in body:
+            if isinstance(node, ast.If):
+                if self.static(node.test) is None:
+                    self.error(node, "module level `if` tests a constant")
+                yield from self.module_body(node.body if self.static(node.test) else node.orelse)
+            else:
+                yield node
+
     def compile(self):
         defs = []
-        for node in self.tree.body:
+        for node in self.module_body(self.tree.body):
             if isinstance(node, ast.Assign) and isinstance(node.targets[0], ast.Name):
                 self.env[node.targets[0].id] = self.const_eval(node.value)
             elif isinstance(node, ast.AnnAssign) and node.value is None:
@@ -650,6 +702,11 @@ class Compiler:
                 self.error(node, "module level holds constants, declarations and routines")
         if "main" not in self.routines:
             raise CompileError("no routine main")
+        for v in self.first[0]:               # (the globals first: a build option's come last and leave
+            self.const(v)                     # the others' addresses, which table_walk uses, as they are)
+        for t in self.first[1]:
+            self.table(t)
+
         returns = {r.name: self.collect(r) for r in defs}
         pending = list(defs)
         while pending:                       # a routine's results after those of the routines it returns
@@ -687,13 +744,14 @@ class Compiler:
             out.append(ins)
         constants = {loc.addr + i for loc in self.consts.values() for i in range(loc.limbs)}
         constants |= {base + i for base, ty, count in self.tables.values() for i in range(ty.limbs * count)}
-        return Program(out, [i.encode() for i in out], self.regs_init, self.symbols, labels, frozenset(constants))
+        return Program(out, [i.encode(self.addr_w) for i in out], self.regs_init, self.symbols, labels,
+                       frozenset(constants), self.addr_w)
 
 
-def compile_listing(path):
+def compile_listing(path, options=None):
     """Two passes: the first finds the constants, the second places them before any routine's temps."""
     with open(path) as f:
         source = f.read()
-    first = Compiler(source, str(path))
+    first = Compiler(source, str(path), options=options)
     first.compile()
-    return Compiler(source, str(path), sorted(first.consts), sorted(first.tables)).compile()
+    return Compiler(source, str(path), sorted(first.consts), sorted(first.tables), options).compile()

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 LIMB = 16
 ADDR_W = 10                    # register-file and port addresses
+REMC_ADDR_W = 11               # the REMC build's (SPEC 4.10): its program and register file pass 1 024
 MAX_LIMBS = 8                  # 128-bit values at most
 CALL_DEPTH = 4
 
@@ -54,13 +55,22 @@ EVENTS = (
     "walk_split",        # table_walk pass with the split of one line only; wait
     "release_table",     # the line-table bank of the frame is free
     "send_record",       # the record buffer is complete: result_pack sends it (waits for a free buffer)
+    "take_run",          # the part's next run into ports.RUN_VARS, or run_more = 0 after its last (the next
+                         # take_run starts at its first again); wait
 )
 EVENT = {name: i for i, name in enumerate(EVENTS)}
 
-# instruction word: (field, bits) from the least significant bit up
-FIELDS = (("op", 4), ("d", ADDR_W), ("a", ADDR_W), ("b", ADDR_W), ("n", 3), ("na", 3), ("nb", 3),
-          ("sa", 1), ("sb", 1), ("xa", 1), ("rs", 1))
-WORD_W = sum(w for _, w in FIELDS)
+def fields(addr_w=ADDR_W):
+    """The instruction word: (field, bits) from the least significant bit up."""
+    return (("op", 4), ("d", addr_w), ("a", addr_w), ("b", addr_w), ("n", 3), ("na", 3), ("nb", 3),
+            ("sa", 1), ("sb", 1), ("xa", 1), ("rs", 1))
+
+
+def word_w(addr_w=ADDR_W):
+    return sum(w for _, w in fields(addr_w))
+
+
+WORD_W = word_w()
 
 
 @dataclass(frozen=True)
@@ -80,12 +90,12 @@ class Instr:
     rs: int = 0
     note: str = ""             # listing line, for the program dump
 
-    def encode(self):
-        vals = dict(op=OPCODE[self.op], d=self.d, a=self.a, b=self.b & ((1 << ADDR_W) - 1),
+    def encode(self, addr_w=ADDR_W):
+        vals = dict(op=OPCODE[self.op], d=self.d, a=self.a, b=self.b & ((1 << addr_w) - 1),
                     n=(self.n if self.op == "BR" else self.n - 1), na=self.na - 1, nb=self.nb - 1,
                     sa=self.sa, sb=self.sb, xa=self.xa, rs=self.rs)
         word, pos = 0, 0
-        for name, width in FIELDS:
+        for name, width in fields(addr_w):
             v = vals[name]
             if not 0 <= v < (1 << width):
                 raise ValueError(f"{self}: field {name} = {v} does not fit {width} bits")
@@ -94,14 +104,14 @@ class Instr:
         return word
 
 
-def decode(word):
+def decode(word, addr_w=ADDR_W):
     vals, pos = {}, 0
-    for name, width in FIELDS:
+    for name, width in fields(addr_w):
         vals[name] = (word >> pos) & ((1 << width) - 1)
         pos += width
     op = OPS[vals["op"]]
     b = vals["b"]
-    if op == "SHIFT" and not vals["rs"] and b >= 1 << (ADDR_W - 1):
-        b -= 1 << ADDR_W
+    if op == "SHIFT" and not vals["rs"] and b >= 1 << (addr_w - 1):
+        b -= 1 << addr_w
     return Instr(op, vals["d"], vals["a"], b, vals["n"] if op == "BR" else vals["n"] + 1, vals["na"] + 1,
                  vals["nb"] + 1, vals["sa"], vals["sb"], vals["xa"], vals["rs"])

@@ -68,7 +68,7 @@ def descriptor_fields(fd, params):
     flags = set(fd.flags) | ({"runs_full"} if len(fd.runs[0]) > params.MAX_RUNS else set())
     pages = {name: fd.regs[name.upper()] for name in ports.INPUTS["desc"] if name.upper() in fd.regs}
     return {"frame_id": fd.frame_id, "flags": sum(1 << FLAGS[f] for f in flags), "width": fd.width,
-            "height": fd.height, "n_lines": params.N_LINES, **pages}
+            "height": fd.height, "n_lines": params.N_LINES, "cent_w": params.CENT_W, **pages}
 
 
 def part_counts(pd):
@@ -91,7 +91,7 @@ class Machine:
     def __init__(self, program, check_widths=True, poison=None):
         self.prog = program
         self.poison = poison                 # a numpy Generator: fill the variables with noise per frame
-        self.code = [isa.decode(w) for w in program.words]
+        self.code = [isa.decode(w, program.addr_w) for w in program.words]
         self.check = check_widths
         # the named variables by address, for the width check after a write
         self.owner = {}
@@ -175,6 +175,8 @@ class Machine:
         """The input-port limbs of a space's fields (descriptor_fields, part_counts)."""
         limbs = {}
         for name, (addr, n, _, _) in ports.INPUTS[space].items():
+            if name not in vals:                 # a register of an option the core is built without
+                continue
             for i, v in enumerate(to_limbs(vals[name], n)):
                 limbs[addr + i] = v
         return limbs
@@ -187,6 +189,16 @@ class Machine:
             if name in self.prog.symbols:
                 self.set_variable(name, value)
         self.table = pd.runs if pd is not None else ((), (), ())
+        self.next_run = 0
+
+    def take_run(self):
+        """take_run: the part's next run, or run_more = 0 after its last (the next call starts over)."""
+        more = self.next_run < len(self.table[0])
+        if more:
+            for name, t in zip(ports.RUN_VARS, self.table):
+                self.set_variable(name, int(t[self.next_run]))
+        self.set_variable("run_more", int(more))
+        self.next_run = self.next_run + 1 if more else 0
 
     def port_in(self, addr):
         if addr in self.labels:              # post_frame's own registers, from label_parts on
@@ -230,7 +242,7 @@ class Machine:
             for j in range(ins.n):
                 self.port_out(ins.d + j, v[j])
         elif op == "IDX":
-            self.idx = self.value(ins.a, ins.na, 0, ins.xa) & ((1 << isa.ADDR_W) - 1)
+            self.idx = self.value(ins.a, ins.na, 0, ins.xa) & ((1 << self.prog.addr_w) - 1)
         elif op == "BR":
             c = isa.CONDS[ins.n]
             n, z = self.n_flag, self.z_flag
@@ -255,6 +267,8 @@ class Machine:
                 self.parts = list(self.kept)
             if ev == "take_part":
                 self.take_part()
+            if ev == "take_run":
+                self.take_run()
             if ev == "send_record":
                 self.records.append([self.record[2 * i] | self.record[2 * i + 1] << 16
                                      for i in range(ports.REC_HALVES // 2)])

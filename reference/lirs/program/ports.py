@@ -17,7 +17,8 @@ from ..fixed.params import LARGEST, Params
 P = Params(**LARGEST)
 
 # (name, width in bits, signed), in address order from the space's base
-DESC = [("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0)]
+DESC = [("frame_id", 16, 0), ("flags", 16, 0), ("width", 16, 0), ("height", 16, 0), ("n_lines", 4, 0),
+        ("cent_w", 5, 0)]
 PART = [("parts", 8, 0), ("specks", 16, 0), ("parts_dropped", 16, 0)]
 # the moments of a part, and the variables take_part loads them into (m20 and m21 times 6: table_walk
 # sums them without division), with its box, runs and cut flag
@@ -28,10 +29,14 @@ SIX = {"m20x6": "m20", "m21x6": "m21"}
 # the listing's variables table_walk uses, in the register file (post_frame_prog.vh gives their addresses)
 WALK_VARS = ("walk_q", "walk_r", "walk_d", "walk_rc", "walk_qc", "walk_cx2", "walk_cy2",
              "NP", "XP2", "YP", "NZ", "XZ", "YZ", "overlap")
+# take_run's variables (programs built with REMC)
+RUN_VARS = ("run_y", "run_xa", "run_xb", "run_more")
 
-# the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. MIN_BLOB)
+# the registers of a page: the rw registers after FRAME_H, as lirs_regs copies them (ALPHA .. MIN_BLOB),
+# then those of the options a core is built with (the REMC matrix)
 _RW = [name for name, (_, access, _, _) in REGS.items() if access == "rw" and name not in OPTIONAL]
 PAGED = tuple(_RW[_RW.index("FRAME_H") + 1:])
+OPTIONAL_PAGED = tuple(name for name, (_, access, _, _) in REGS.items() if access == "rw" and name in OPTIONAL)
 
 DESC_BASE, PART_BASE, PAGE_BASE, REC_BASE = 0, 8, 64, 0
 
@@ -59,19 +64,19 @@ def record_space():
 
 
 def page_space():
-    """Paged registers as input ports: a page holds 16 words of two halves."""
+    """Paged registers as input ports: a page holds 32 words of two halves."""
     out = {}
-    for name in PAGED:
+    for name in PAGED + OPTIONAL_PAGED:
         offset, _, _, width = REGS[name]
-        assert offset >> 2 < 16 and limbs(width) <= 2
+        assert offset >> 2 < 32 and limbs(width) <= 2
         out[name.lower()] = (PAGE_BASE + 2 * (offset >> 2), limbs(width), width, 0)
     return out
 
 
 INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}, "part": space(PART, PART_BASE)}
-# post_frame decodes 16 limbs (the descriptor's, then part_label's) and the page at bits 9:5
+# post_frame decodes 16 limbs (the descriptor's, then part_label's) and the page at bits 9:6
 assert sum(limbs(w) for _, w, _ in DESC) <= PART_BASE and PART_BASE + sum(limbs(w) for _, w, _ in PART) <= 16
-assert PAGE_BASE % 32 == 0
+assert PAGE_BASE % 64 == 0
 OUTPUTS = {"rec": record_space()}
 DESC_LIMBS = sum(limbs(w) for _, w, _ in DESC)
 REC_HALVES = 2 * RECORD_WORDS

@@ -37,6 +37,7 @@ csim: $(STAMP)
 	rm -rf $(BUILD)/vectors
 	$(BIN)/lirs vectors $(BUILD)/vectors --suite full
 	$(MAKE) -C hls csim AP_TYPES=$(AP_TYPES) VEC=$(abspath $(BUILD)/vectors)
+	$(MAKE) -C hls csim AP_TYPES=$(AP_TYPES) REMC=1
 
 # software engines against the paper and OpenCV, then the RTL core's cycles, latency and frame rates
 bench: $(STAMP)

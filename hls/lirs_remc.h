@@ -30,7 +30,8 @@ constexpr int MUS_W = NW + MOM_FRAC + 1;        // mu^_pq = mu_pq 2^(32 - s(p + 
 constexpr int G_W = G_FRAC - 1;                 // g^: |g^_1| + |g^_2| <= 2^29
 constexpr int WT_W = NW + MOM_FRAC + 2;         // remc_weight's W(p, q)
 constexpr int GA_W = LINE_W + XY + 3;           // the line's ga
-// What the model leaves to Python ints, with the bound that sizes it (signed unless noted):
+// The datapath's other intermediates, with the bound that sizes each (signed unless noted; W0 signed, so
+// one bit above remc.widths(), as it is formed before the range test):
 constexpr int PV_W = XY + 2;                           // p = (pu, pv), inside the part's box
 constexpr int W0_W = imax(PERSP_FRAC, 32 + XY) + 2;    // W0 = 2^40 + A31 pu + A32 pv (before the range test)
 constexpr int NU_W = imax(32 + XY, LIN_FRAC + 19) + 2; // NU, NV: |A11 pu + A12 pv| < 2^(32+XY), |A13 2^16| <= 2^47

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from cocotb_tools.runner import get_runner
 
-from lirs.engine_rtl import MAKEFLAGS, VERILATOR_FLAGS
+from lirs.engine_rtl import MAKEFLAGS
 
 SIM = Path(__file__).resolve().parent
 REPO = SIM.parent
@@ -38,7 +38,7 @@ def run(toplevel, sources, parameters=None, test_module=None, extra_env=None, ta
         hdl_toplevel=toplevel,
         parameters=parameters,
         build_dir=build_dir,
-        build_args=["-Wall", "-Wno-DECLFILENAME", *VERILATOR_FLAGS] + (["--trace-fst", "--trace-structs"] if waves else []),
+        build_args=["-Wall", "-Wno-DECLFILENAME"] + (["--trace-fst", "--trace-structs"] if waves else []),
         waves=waves,
     )
     env = {"LIRS_SIM_LEVEL": level()}

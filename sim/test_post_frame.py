@@ -277,7 +277,7 @@ class Bench:
         fields = {name: v for name, v in descriptor_fields(fd, p).items()
                   if name not in ("n_lines", "cent_w") and not name.startswith("remc_")}
         fields.update(n_runs=len(y), y_f=int(fd.runs[0][p.MAX_RUNS]) if full else 0)
-        dut.desc_remc.value = sum(fixed_remc.signed32(fd.regs.get("REMC_" + k, v)) % (1 << 32) << (32 * i)
+        dut.desc_remc.value = sum((fd.regs.get("REMC_" + k, v) & 0xFFFFFFFF) << (32 * i)
                                   for i, (k, v) in enumerate(fixed_remc.IDENTITY.items()))
         for name, value in fields.items():
             getattr(dut, f"desc_{name}").value = value

@@ -109,10 +109,10 @@ def test_remc_records_equal_the_model(p):
     assert corrected >= 30 and (flagged >= 1 or p.MAX_W < 400)
 
 
-def compile_text(src):
-    first = Compiler(src)
+def compile_text(src, **options):
+    first = Compiler(src, options=options)
     first.compile()
-    return Compiler(src, consts=sorted(first.consts)).compile()
+    return Compiler(src, consts=sorted(first.consts), options=options).compile()
 
 
 @pytest.mark.parametrize("seed", range(200))
@@ -134,6 +134,37 @@ def test_random_listing_equals_python(seed):
 def test_compiler_refuses(src, message):
     with pytest.raises(CompileError, match=re.escape(message)):
         compile_text(src)
+
+
+OPTION_LISTING = """if REMC:
+    y: u(8)
+    def f():
+        return 5
+x: u(8)
+def main():
+    take_frame()
+    x = 1
+    if REMC and y == 0:
+        x = f()
+    elif not REMC or x == 9:
+        x = 2
+    if REMC == 1:
+        x = x + 10
+    send_record()
+"""
+
+
+@pytest.mark.parametrize("remc, x", [(0, 2), (1, 15)])
+def test_build_options_leave_out_what_the_build_does_not_take(remc, x):
+    """`if REMC:` at module level and in routines, `REMC and ...`, `not REMC or ...`, `REMC == 1`: the
+    build without REMC compiles without REMC's declarations and routines, and each build runs its branches."""
+    prog = compile_text(OPTION_LISTING, REMC=remc)
+    assert ("y" in prog.symbols) == bool(remc) and ("routine_f" in prog.labels) == bool(remc)
+    m = Machine(prog)
+    m.run()
+    assert m.variable("x") == x
+    with pytest.raises(CompileError, match="unknown build options"):
+        compile_text(OPTION_LISTING, REMX=1)
 
 
 def test_machine_checks_declared_widths():

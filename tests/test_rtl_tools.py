@@ -25,7 +25,7 @@ def gflags(p):
 
 
 def verilator_lint(p, *defines):
-    cmd = ["verilator", *engine_rtl.VERILATOR_FLAGS, "--lint-only", "-Wall", *defines, *synth.CORE_INCLUDES, "--top-module", "lirs_core", *gflags(p),
+    cmd = ["verilator", "--lint-only", "-Wall", *defines, *synth.CORE_INCLUDES, "--top-module", "lirs_core", *gflags(p),
            *synth.CORE_SOURCES]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=engine_rtl.verilator_env())
 

@@ -167,8 +167,7 @@ def test_markdown_row():
                                                       "sim/tb_ulx3s_pll.v"])])
 def test_tops_lint_clean(top, extra):
     """Every lirs_core port is wired with its width (Verilator -Wall: no PINMISSING, WIDTH, UNUSED)."""
-    cmd = ["verilator", *engine_rtl.VERILATOR_FLAGS, "--lint-only", "-Wall", "-Wno-DECLFILENAME", *synth.CORE_INCLUDES,
-           "--top-module", top,
+    cmd = ["verilator", "--lint-only", "-Wall", "-Wno-DECLFILENAME", *synth.CORE_INCLUDES, "--top-module", top,
            *synth.CORE_SOURCES, *extra]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, env=engine_rtl.verilator_env())
     assert done.returncode == 0, done.stderr

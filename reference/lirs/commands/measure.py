@@ -47,8 +47,8 @@ def add_engine_args(p):
     g = p.add_argument_group("engine")
     g.add_argument("--mode", choices=MODES, default="binary")
     g.add_argument("--engine", choices=ENGINES, default="float")
-    g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON): float engine, or the fixed "
-                   "model or the HLS core, built with REMC")
+    g.add_argument("--remc", metavar="FILE", help="REMC correction matrix (JSON): the float engine, or a core "
+                   "engine (fixed, rtl, hls) built with REMC")
     g.add_argument("--levels", metavar="LO,HI", help="background,part gray levels for sub-pixel weights")
     g.add_argument("--roi", action="store_true",
                    help="core engines: send each part's region as a frame of its own (images larger than the "

@@ -27,7 +27,7 @@ def register(sub):
     p.add_argument("--size", type=finite, default=60.0, help="plate length in mm (0.1 mm/px camera)")
     p.add_argument("--mode", choices=("binary", "subpixel"), default="binary")
     p.add_argument("--engine", choices=("float", "fixed", "rtl", "hls"), default="float",
-                   help="who measures Table 1 (a core engine needs a core with REMC: the fixed model)")
+                   help="who measures Table 1 (a core engine measures it through its REMC build)")
     p.add_argument("--noise", type=finite, default=0.0, help="Gaussian noise sigma of the rendered images")
     p.add_argument("--blur", type=finite, default=0.7, help="Gaussian blur sigma of the rendered images (px)")
     p.set_defaults(func=run)

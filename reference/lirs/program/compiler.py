@@ -11,6 +11,8 @@ The listing is a small subset of Python syntax, read with the `ast` module and n
         rec.FIELD = <expr>; walk.PARAM = <expr>       output ports (isa OUT)
         ... desc.FIELD, walk.RESULT ...                input ports (isa IN)
         if / elif / else, while, for i in range(a, b), break, return a, b
+    if OPTION: ... else: ...              a build option (compiler.OPTIONS), also at module level: the
+                                          branch the build does not take is left out, its declarations too
         take_frame() and the other EVENTS    events
     expressions: + - * >> << & | (a constant shift count, or `y >> i` by a variable), unary -,
     comparisons with and / or / not, abs, min, max, bitlen, shift(v, k) (SPEC 5: v >> k, or v << -k
@@ -109,6 +111,8 @@ class Compiler:
     def __init__(self, source, filename="<listing>", consts=(), tables=(), options=None):
         self.filename = filename
         self.tree = ast.parse(source, filename)
+        if set(options or {}) - set(OPTIONS):
+            raise CompileError(f"unknown build options {sorted(set(options) - set(OPTIONS))}")
         p = Params(**LARGEST)
         self.env = {**CONSTANTS, **p.widths(), "CORDIC_KQ": CORDIC_KQ,
                     **{f"F_{n.upper()}": 1 << b for n, b in FLAGS.items()}, **dict(OPTIONS, **(options or {})),
@@ -203,6 +207,11 @@ class Compiler:
             if stop in vals:
                 return stop
             return (not stop) if all(v is not None for v in vals) else None
+        if isinstance(node, ast.Compare) and len(node.ops) == 1:
+            a, b = self.cexpr(node.left), self.cexpr(node.comparators[0])
+            if a is not None and b is not None:
+                return {ast.Lt: a < b, ast.LtE: a <= b, ast.Gt: a > b, ast.GtE: a >= b, ast.Eq: a == b,
+                        ast.NotEq: a != b}[type(node.ops[0])]
         c = self.cexpr(node)
         return None if c is None else bool(c)
 

@@ -18,7 +18,7 @@ the destination; the compiler sizes every destination so that nothing is lost.
     CMP     flags of A - B in n limbs, no write
     IN      D = n limbs of the input ports from address a
     OUT     n limbs of A to the output ports from address d
-    IDX     idx = A mod 2^ADDR_W (operands flagged indexed use address + idx)
+    IDX     idx = A mod 2^addr_w (operands flagged indexed use address + idx)
     BR      if cond(flags): pc = d
     CALL    push pc + 1; pc = d
     RET     pc = pop

@@ -74,7 +74,7 @@ def page_space():
 
 
 INPUTS = {"desc": {**space(DESC, DESC_BASE), **page_space()}, "part": space(PART, PART_BASE)}
-# post_frame decodes 16 limbs (the descriptor's, then part_label's) and the page at bits 9:6
+# post_frame decodes 16 limbs (the descriptor's, then part_label's) and the page at address bits AW-1:6
 assert sum(limbs(w) for _, w, _ in DESC) <= PART_BASE and PART_BASE + sum(limbs(w) for _, w, _ in PART) <= 16
 assert PAGE_BASE % 64 == 0
 OUTPUTS = {"rec": record_space()}

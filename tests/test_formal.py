@@ -27,6 +27,7 @@ CHECKS = [
     ("lirs_stream", "bmc20", True),
     ("post_frame", "bmc_s", False),
     ("post_frame", "bmc_m", False),
+    ("post_frame", "bmc_r", False),
     ("post_frame", "rec_s", True),
     ("post_frame", "cvr", True),
 ]

@@ -18,7 +18,8 @@ module f_post_frame #(
     parameter MAX_H     = 16,
     parameter MAX_RUNS  = 2,
     parameter N_LINES   = 1,
-    parameter MAX_PARTS = 2
+    parameter MAX_PARTS = 2,
+    parameter REMC      = 0
 ) (
     input wire                          clk,
     input wire                          rst,
@@ -39,7 +40,8 @@ module f_post_frame #(
     wire [RW-1:0] rd_addr;
 
     // the frame's size does not steer post_frame's control: constants; the page (MIN_BLOB) is free
-    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS)) dut (
+    post_frame #(.MAX_W(MAX_W), .MAX_H(MAX_H), .MAX_RUNS(MAX_RUNS), .N_LINES(N_LINES), .MAX_PARTS(MAX_PARTS),
+                 .REMC(REMC)) dut (
         .clk(clk), .rst(rst), .desc_valid(desc_valid), .desc_ready(desc_ready), .desc_frame_id(desc_frame_id),
         .desc_flags(desc_flags), .desc_width(16'd0), .desc_height(16'd0), .desc_n_runs(desc_n_runs),
         .desc_y_f(desc_y_f), .cfg_addr(), .cfg_data(cfg_data),
